@@ -1,0 +1,11 @@
+# On-device library. Kernels (generic = spec), post-processing, image helpers, the Extractor.
+add_subdirectory(kernels)
+add_subdirectory(postprocess)
+add_subdirectory(image)
+add_subdirectory(match)
+add_subdirectory(track)
+
+add_library(xfeat_runtime STATIC extractor.cc)
+target_include_directories(xfeat_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(xfeat_runtime PUBLIC xfeat_kernels xfeat_postprocess xfeat_image)
+target_compile_definitions(xfeat_runtime PUBLIC XFEAT_TOP_K=${XFEAT_TOP_K})

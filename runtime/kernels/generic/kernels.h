@@ -1,0 +1,62 @@
+// Generic fp32 kernels: the specification every optimised kernel is tested against.
+//
+// Layout: one image (batch 1), planar channels (CHW), each plane contiguous, rows of `w` floats.
+// Kernels never allocate and never fail: preconditions are asserts, the generated graph
+// guarantees them. Names follow <dtype>_<op><k>x<k>s<s>p<p>__<isa>; `out_min`/`out_max` clamp the
+// result (ReLU is out_min = 0, no activation is -inf/+inf).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace xfeat::kernels {
+
+// 3x3 convolution, zero padding 1. weights OIHW [out_c][in_c][3][3], bias [out_c]. out must not
+// overlap in (convolutions accumulate in out).
+// s1: out is out_c x h x w.  s2: out is out_c x ((h+1)/2) x ((w+1)/2).
+void f32_conv3x3s1p1__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+                              const float* bias, float* out, float out_min, float out_max);
+void f32_conv3x3s2p1__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+                              const float* bias, float* out, float out_min, float out_max);
+
+// 1x1 convolution over `pixels` = h*w positions. weights [out_c][in_c], bias [out_c]. out must not
+// overlap in.
+void f32_conv1x1__generic(int in_c, int pixels, const float* in, int out_c, const float* weights,
+                          const float* bias, float* out, float out_min, float out_max);
+
+// Non-overlapping 4x4 average pool (kernel 4, stride 4): out is c x h/4 x w/4.
+void f32_avgpool4x4s4__generic(int c, int h, int w, const float* in, float* out);
+
+// Bilinear resize with PyTorch's align_corners=False rule (source = (dst + 0.5) * in/out - 0.5,
+// clamped at 0, computed in double as ATen does), per channel. in and out must not overlap.
+void f32_resize_bilinear__generic(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
+                                  float* out);
+
+// 8-bit grey to fp32 divided by `divisor` (255 for the network input): a true division, as the
+// reference's `.float() / 255.0`; multiplying by 1/255 differs for half the byte values.
+// `stride_bytes` >= w; out is h x w.
+void u8_to_f32__generic(int h, int w, const uint8_t* in, int stride_bytes, float divisor, float* out);
+
+// Per-channel normalisation to zero mean, unit (biased) variance: (x - mean) / sqrt(var + eps).
+// out may alias in.
+void f32_instance_norm__generic(int c, int pixels, const float* in, float* out, float eps);
+
+// out = a + b, n elements; out may alias a or b.
+void f32_add__generic(size_t n, const float* a, const float* b, float* out);
+
+// out = 1 / (1 + exp(-in)); out may alias in.
+void f32_sigmoid__generic(size_t n, const float* in, float* out);
+
+// Unfold 8x8 cells into channels: out[ky*8+kx][y][x] = in[y*8+ky][x*8+kx]; in is h x w (one
+// channel, h and w multiples of 8), out is 64 x h/8 x w/8.
+void f32_space_to_depth8__generic(int h, int w, const float* in, float* out);
+
+// Keypoint heatmap: softmax over the 65 logit channels at each cell, dustbin (channel 64) dropped,
+// each cell's 64 probabilities laid out as its 8x8 pixels. logits 65 x h x w, heat (8h) x (8w).
+void f32_softmax_heatmap8__generic(int h, int w, const float* logits, float* heat);
+
+// Divide each pixel's c-vector by max(||v||2, 1e-12) (torch.nn.functional.normalize, dim=1).
+// in and out are c x pixels; out may alias in.
+void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out);
+
+}  // namespace xfeat::kernels

@@ -1,0 +1,42 @@
+#include "runtime/postprocess/peak_candidates.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace xfeat {
+
+namespace {
+
+// heat == max over the clipped 5x5 window is the same as heat >= every pixel in it. Only the
+// few pixels above the threshold get here, so no separable max plane is needed.
+bool is_window_maximum(const float* heat, int w, int h, int x, int y) {
+  const float centre = heat[y * w + x];
+  const int y0 = std::max(y - kNmsRadius, 0), y1 = std::min(y + kNmsRadius, h - 1);
+  const int x0 = std::max(x - kNmsRadius, 0), x1 = std::min(x + kNmsRadius, w - 1);
+  for (int yy = y0; yy <= y1; ++yy) {
+    const float* row = heat + yy * w;
+    for (int xx = x0; xx <= x1; ++xx) {
+      if (!(row[xx] <= centre)) return false;  // a NaN neighbour poisons max_pool2d too
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+PeakCandidates find_peak_candidates(const float* heat, int w, int h, float threshold,
+                                    int* pixel_index, int capacity) {
+  assert(heat && w > 0 && h > 0 && capacity >= 0);
+  PeakCandidates result;
+  for (int y = 0; y < h; ++y) {
+    const float* row = heat + y * w;
+    for (int x = 0; x < w; ++x) {
+      if (!(row[x] > threshold) || !is_window_maximum(heat, w, h, x, y)) continue;
+      if (result.stored < capacity) pixel_index[result.stored++] = y * w + x;
+      ++result.found;
+    }
+  }
+  return result;
+}
+
+}  // namespace xfeat

@@ -1,0 +1,101 @@
+#include "runtime/postprocess/sparse_keypoints.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <new>
+
+#include "runtime/postprocess/grid_sample.h"
+#include "runtime/postprocess/peak_candidates.h"
+#include "runtime/postprocess/top_k.h"
+
+namespace xfeat {
+
+namespace {
+
+// A cell's 64 probabilities sum to less than 1 (the dustbin takes the rest), so at most 19 of
+// them exceed the 0.05 threshold: 20 per cell always suffices for the published settings.
+constexpr int kMaxCandidatesPerCell = 20;
+
+// F.normalize's eps: a zero descriptor stays zero instead of becoming NaN.
+constexpr float kNormEps = 1e-12f;
+
+// In place v / max(||v||, eps). The sum of squares runs in channel order with fused
+// multiply-adds, as the reference's norm kernel was compiled (bit-exact with it).
+void l2_normalise(float* v, int n) {
+  float sum_sq = 0.0f;
+  for (int i = 0; i < n; ++i) sum_sq = std::fma(v[i], v[i], sum_sq);
+  const float norm = std::max(std::sqrt(sum_sq), kNormEps);
+  for (int i = 0; i < n; ++i) v[i] /= norm;
+}
+
+template <typename T>
+std::unique_ptr<T[]> allocate(int n) {
+  return std::unique_ptr<T[]>(new (std::nothrow) T[static_cast<size_t>(n)]);
+}
+
+}  // namespace
+
+SparseKeypointSelector::SparseKeypointSelector(int net_w, int net_h, int capacity)
+    : net_w_(net_w), net_h_(net_h), capacity_(std::max(capacity, 0)) {
+  assert(net_w >= kCellSize && net_h >= kCellSize && net_w % kCellSize == 0 &&
+         net_h % kCellSize == 0);
+  const int cells = (net_w / kCellSize) * (net_h / kCellSize);
+  candidate_capacity_ = std::max(cells, 0) * kMaxCandidatesPerCell;
+  candidate_pixel_ = allocate<int>(candidate_capacity_);
+  candidate_score_ = allocate<float>(candidate_capacity_);
+  order_ = allocate<int>(candidate_capacity_);
+  if (!candidate_pixel_ || !candidate_score_ || !order_) capacity_ = candidate_capacity_ = 0;
+}
+
+size_t SparseKeypointSelector::scratch_bytes() const {
+  return static_cast<size_t>(candidate_capacity_) * (2 * sizeof(int) + sizeof(float));
+}
+
+int SparseKeypointSelector::select(const SparseMaps& maps, float threshold, int top_k,
+                                   float scale_x, float scale_y, float* xy, float* scores,
+                                   float* descriptors) {
+  dropped_candidates_ = 0;
+  assert(maps.net_w == net_w_ && maps.net_h == net_h_);
+  if (maps.net_w != net_w_ || maps.net_h != net_h_ || capacity_ == 0 || top_k <= 0) return 0;
+  assert(maps.heatmap && maps.reliability && maps.descriptor_map && xy && scores && descriptors);
+  const int cells_w = net_w_ / kCellSize, cells_h = net_h_ / kCellSize;
+
+  const PeakCandidates peaks = find_peak_candidates(maps.heatmap, net_w_, net_h_, threshold,
+                                                    candidate_pixel_.get(), candidate_capacity_);
+  dropped_candidates_ = peaks.found - peaks.stored;
+
+  // Score every candidate and keep the positive ones, in candidate order. The reference drops
+  // scores <= 0 only after top-k, but scores are never negative, so zeros would rank last and
+  // dropping them first selects the same keypoints (and keeps NaN out of the sort).
+  int positive = 0;
+  for (int i = 0; i < peaks.stored; ++i) {
+    const int pixel = candidate_pixel_[i];
+    const float gx = grid_from_pixel(static_cast<float>(pixel % net_w_), net_w_);
+    const float gy = grid_from_pixel(static_cast<float>(pixel / net_w_), net_h_);
+    const float score = sample_nearest(maps.heatmap, net_w_, net_h_, gx, gy) *
+                        sample_bilinear(maps.reliability, cells_w, cells_h, gx, gy);
+    if (!(score > 0.0f)) continue;
+    candidate_pixel_[positive] = pixel;
+    candidate_score_[positive] = score;
+    ++positive;
+  }
+
+  const int count =
+      select_top_k(candidate_score_.get(), positive, std::min(top_k, capacity_), order_.get());
+  for (int k = 0; k < count; ++k) {
+    const int best = order_[k];
+    const int pixel = candidate_pixel_[best];
+    const float x = static_cast<float>(pixel % net_w_), y = static_cast<float>(pixel / net_w_);
+    xy[2 * k] = x * scale_x;
+    xy[2 * k + 1] = y * scale_y;
+    scores[k] = candidate_score_[best];
+    float* descriptor = descriptors + static_cast<size_t>(k) * kDescriptorDim;
+    sample_bicubic(maps.descriptor_map, kDescriptorDim, cells_w, cells_h,
+                   grid_from_pixel(x, net_w_), grid_from_pixel(y, net_h_), descriptor);
+    l2_normalise(descriptor, kDescriptorDim);
+  }
+  return count;
+}
+
+}  // namespace xfeat

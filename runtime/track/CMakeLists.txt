@@ -1,0 +1,11 @@
+# Tracking: frame-to-frame (or to a reference frame) matches into persistent tracks, with RANSAC
+# geometric verification (homography, fundamental matrix) in fixed-size Eigen.
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(xfeat_track STATIC
+  homography_dlt.cc
+  fundamental_solvers.cc
+  geometric_verifier.cc
+  tracker.cc)
+target_include_directories(xfeat_track PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(xfeat_track PUBLIC xfeat_match Eigen3::Eigen)
+target_compile_definitions(xfeat_track PUBLIC XFEAT_TOP_K=${XFEAT_TOP_K})

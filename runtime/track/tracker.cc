@@ -1,0 +1,166 @@
+#include "runtime/track/tracker.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+
+namespace xfeat {
+
+TrackerOptions TrackerOptions::realtime_demo() {
+  TrackerOptions o;
+  o.mode = TrackingMode::kReferenceFrame;
+  o.min_cossim = 0.82f;
+  o.verification = GeometryModel::kHomography;
+  o.ransac.threshold_px = 4.0;
+  o.ransac.max_iterations = 700;
+  o.ransac.confidence = 0.995;
+  return o;
+}
+
+Tracker::Tracker(const TrackerOptions& options)
+    : options_(options),
+      matcher_(std::max(options.capacity, 0)),
+      matches_(std::max(options.capacity, 0)),
+      verifier_(std::max(options.capacity, 0)) {
+  options_.capacity = std::max(options_.capacity, 0);
+  const size_t cap = static_cast<size_t>(options_.capacity);
+  p0_.resize(cap);
+  p1_.resize(cap);
+  inliers_.resize(cap);
+  anchor_xy_.resize(2 * cap);
+  anchor_descriptors_.resize(kDescriptorDim * cap);
+  anchor_ids_.resize(cap);
+  anchor_ages_.resize(cap);
+  next_ids_.resize(cap);
+  next_ages_.resize(cap);
+}
+
+Status Tracker::check_features(const Features& f, const char* what) const {
+  if (f.count < 0 || f.count > f.capacity() || f.count > options_.capacity) {
+    return Status::error("Tracker: %s has %d keypoints, tracker capacity %d", what, f.count, options_.capacity);
+  }
+  return Status::ok();
+}
+
+void Tracker::store_anchor(const Features& f) {
+  anchor_count_ = f.count;
+  std::copy_n(f.xy.begin(), 2 * static_cast<size_t>(f.count), anchor_xy_.begin());
+  std::copy_n(f.descriptors.begin(), kDescriptorDim * static_cast<size_t>(f.count), anchor_descriptors_.begin());
+}
+
+Status Tracker::set_reference(const Features& reference) {
+  if (options_.mode != TrackingMode::kReferenceFrame) {
+    return Status::error("Tracker::set_reference: the tracker is in previous-frame mode");
+  }
+  if (Status s = check_features(reference, "the reference"); !s) return s;
+  store_anchor(reference);
+  std::fill_n(anchor_ids_.begin(), reference.count, kNoTrackId);
+  std::fill_n(anchor_ages_.begin(), reference.count, 0);
+  return Status::ok();
+}
+
+// Fills out->points[k].inlier (and the homography in reference mode) for the n matches in p0_/p1_.
+Status Tracker::verify(int n, TrackFrame* out) {
+  const bool reference_mode = options_.mode == TrackingMode::kReferenceFrame;
+  const GeometryModel model = reference_mode ? GeometryModel::kHomography : options_.verification;
+  if (model == GeometryModel::kNone) {
+    for (int k = 0; k < n; ++k) out->points[k].inlier = true;
+    return Status::ok();
+  }
+  RansacResult result;
+  if (!reference_mode || n >= options_.min_matches_for_homography) {
+    if (Status s = verifier_.estimate(model, options_.ransac, p0_.data(), p1_.data(), n, &result, inliers_.data()); !s) {
+      return s;
+    }
+  }
+  // A homography the demo would reject verifies nothing: no flags without a reported model.
+  bool accepted = result.found;
+  if (reference_mode) {
+    accepted = accepted && result.inlier_count >= options_.min_inliers_for_homography;
+    out->has_homography = accepted;
+    if (accepted) {
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out->homography[3 * r + c] = result.model(r, c);
+    }
+  }
+  for (int k = 0; k < n; ++k) out->points[k].inlier = accepted && inliers_[k] != 0;
+  return Status::ok();
+}
+
+Status Tracker::update(const Features& current, TrackFrame* out) {
+  if (out == nullptr) return Status::error("Tracker::update: no output");
+  out->count = 0;
+  out->has_homography = false;
+  std::fill(out->homography, out->homography + 9, 0.0);
+  if (out->capacity() < options_.capacity) {
+    return Status::error("Tracker::update: output holds %d points, tracker capacity %d", out->capacity(),
+                         options_.capacity);
+  }
+  if (Status s = check_features(current, "the frame"); !s) return s;
+  out->frame = frame_index_++;
+
+  const bool reference_mode = options_.mode == TrackingMode::kReferenceFrame;
+  if (anchor_count_ < 0) {  // first frame: nothing to match yet
+    store_anchor(current);
+    std::fill_n(anchor_ids_.begin(), current.count, kNoTrackId);
+    std::fill_n(anchor_ages_.begin(), current.count, 0);
+    return Status::ok();
+  }
+
+  if (Status s = matcher_.match(anchor_descriptors_.data(), anchor_count_, current.descriptors.data(), current.count,
+                                &matches_, options_.min_cossim);
+      !s) {
+    return s;
+  }
+  const int n = matches_.count;
+  // Every match may start a track: check the id space before changing any state.
+  if (static_cast<uint64_t>(next_track_id_) + static_cast<uint64_t>(n) > kNoTrackId) {
+    return Status::error("Tracker::update: track ids exhausted (%u handed out)", next_track_id_);
+  }
+
+  for (int k = 0; k < n; ++k) {
+    const Match& m = matches_.pairs[k];
+    const float* a = anchor_xy_.data() + 2 * static_cast<size_t>(m.i0);
+    const float* c = current.xy.data() + 2 * static_cast<size_t>(m.i1);
+    p0_[k] = Eigen::Vector2d(a[0], a[1]);
+    p1_[k] = Eigen::Vector2d(c[0], c[1]);
+    TrackedPoint& p = out->points[k];
+    p.x = c[0];
+    p.y = c[1];
+    p.prev_x = a[0];
+    p.prev_y = a[1];
+  }
+  if (Status s = verify(n, out); !s) return s;
+
+  // Ids and ages. Previous-frame mode: the current keypoints inherit them (next_*), then become
+  // the anchor. Reference mode: the reference keypoints keep their ids; unmatched ones lose their age.
+  const int targets = reference_mode ? anchor_count_ : current.count;
+  std::fill_n(next_ids_.begin(), targets, kNoTrackId);
+  std::fill_n(next_ages_.begin(), targets, 0);
+  for (int k = 0; k < n; ++k) {
+    const Match& m = matches_.pairs[k];
+    uint32_t id = anchor_ids_[m.i0];
+    if (id == kNoTrackId) id = next_track_id_++;
+    const int32_t age = anchor_ages_[m.i0] + 1;
+    const int target = reference_mode ? m.i0 : m.i1;
+    next_ids_[target] = id;
+    next_ages_[target] = age;
+    out->points[k].track_id = id;
+    out->points[k].age = age;
+  }
+  out->count = n;
+
+  if (reference_mode) {
+    // Ids handed out stay with their reference keypoint even when it is missed for a while.
+    for (int i = 0; i < anchor_count_; ++i) {
+      if (next_ids_[i] == kNoTrackId) next_ids_[i] = anchor_ids_[i];
+    }
+  } else {
+    store_anchor(current);
+  }
+  std::swap(anchor_ids_, next_ids_);
+  std::swap(anchor_ages_, next_ages_);
+  return Status::ok();
+}
+
+}  // namespace xfeat

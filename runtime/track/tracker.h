@@ -1,0 +1,112 @@
+// Keypoint tracks from frame-to-frame matches.
+//
+// Previous-frame mode: each frame's features are matched (MnnMatcher) to the previous frame's. A
+// track id follows a keypoint along its matches, with an age in frames (1 on its first match);
+// an unmatched keypoint starts a new track, whose id is drawn from a monotonic uint32 counter
+// when the track is first matched (and so first reported): ids are never reused, and a point
+// that is lost and found again gets a new id.
+//
+// Reference-frame mode, as in the published real-time demo (realtime_demo.py): every frame is
+// matched to one reference frame (the first frame, or set_reference()), the homography
+// reference -> current is estimated by RANSAC and reported, and the track id is a stable id of
+// the reference keypoint; age counts consecutive frames in which it was matched.
+//
+// Optional geometric verification (previous-frame mode) flags inliers by a RANSAC homography or
+// fundamental matrix; reference-frame mode always flags them by its homography. Tracks follow all
+// mutual matches; the flag only reports the verification.
+//
+// Storage is fixed at construction; update() never allocates.
+//
+//   Tracker tracker(TrackerOptions{});
+//   TrackFrame out(tracker.capacity());
+//   for each frame: extract features; Status s = tracker.update(features, &out);
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>  // before runtime/features.h, which uses size_t without it
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "runtime/features.h"
+#include "runtime/match/matches.h"
+#include "runtime/match/mnn_matcher.h"
+#include "runtime/status.h"
+#include "runtime/track/geometric_verifier.h"
+#include "runtime/track/track_frame.h"
+
+namespace xfeat {
+
+enum class TrackingMode {
+  kPreviousFrame,   // match each frame to the one before
+  kReferenceFrame,  // match each frame to a fixed reference, report the homography to it
+};
+
+struct TrackerOptions {
+  int capacity = kDefaultTopK;  // keypoints per frame
+  TrackingMode mode = TrackingMode::kPreviousFrame;
+  float min_cossim = MnnMatcher::kNoMinCossim;        // the demo uses 0.82
+  GeometryModel verification = GeometryModel::kNone;  // previous-frame mode only
+  RansacOptions ransac;
+  // Reference-frame mode reports a homography only from more than 10 matches and with at least 50
+  // inliers, as the demo does (fewer are mostly wrong matches on a weak frame).
+  int min_matches_for_homography = 11;
+  int min_inliers_for_homography = 50;
+
+  // The published real-time demo's settings: reference frame, min_cossim 0.82, RANSAC
+  // homography at 4 px, 700 iterations, confidence 0.995.
+  static TrackerOptions realtime_demo();
+};
+
+class Tracker {
+ public:
+  static constexpr uint32_t kNoTrackId = std::numeric_limits<uint32_t>::max();
+
+  explicit Tracker(const TrackerOptions& options = TrackerOptions());
+  const TrackerOptions& options() const { return options_; }
+  int capacity() const { return options_.capacity; }
+
+  // Matches `current` to the previous (or reference) frame and writes, for every keypoint
+  // matched, [track_id, x, y, prev_x, prev_y, age, inlier] to out, in ascending index of the
+  // previous (reference) keypoint. Sets out->frame (updates since construction, from 0),
+  // count, points, has_homography and homography; leaves the caller's t_capture_us and
+  // latency_ms alone. The first frame has nothing to match: count 0 (in reference mode it
+  // becomes the reference). current.count <= capacity(); out->capacity() >= capacity().
+  Status update(const Features& current, TrackFrame* out);
+
+  // Reference-frame mode: matches from now on go to these features; their keypoints get new
+  // ids when first matched. An error in previous-frame mode.
+  Status set_reference(const Features& reference);
+
+  // Forgets the previous (reference) frame: the next update() starts afresh. Ids stay unique.
+  void reset() { anchor_count_ = -1; }
+
+  // The id the next new track will get (ids handed out so far: 0 .. next_track_id() - 1).
+  uint32_t next_track_id() const { return next_track_id_; }
+
+ private:
+  Status check_features(const Features& f, const char* what) const;
+  void store_anchor(const Features& f);
+  Status verify(int n, TrackFrame* out);
+
+  TrackerOptions options_;
+  MnnMatcher matcher_;
+  Matches matches_;
+  GeometricVerifier verifier_;
+  std::vector<Eigen::Vector2d> p0_, p1_;  // [capacity] matched positions, anchor and current
+  std::vector<uint8_t> inliers_;          // [capacity]
+
+  // The anchor: the frame matches go to (the previous frame, or the reference). -1 = none yet.
+  int anchor_count_ = -1;
+  std::vector<float> anchor_xy_;           // [capacity][2]
+  std::vector<float> anchor_descriptors_;  // [capacity][64]
+  std::vector<uint32_t> anchor_ids_;       // [capacity] kNoTrackId until first matched
+  std::vector<int32_t> anchor_ages_;       // [capacity] consecutive frames matched, 0 = none
+  std::vector<uint32_t> next_ids_;         // [capacity] this frame's, swapped into the anchor
+  std::vector<int32_t> next_ages_;
+
+  uint32_t next_track_id_ = 0;
+  uint64_t frame_index_ = 0;
+};
+
+}  // namespace xfeat

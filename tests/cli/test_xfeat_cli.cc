@@ -1,0 +1,97 @@
+// The `xfeat` program as a user runs it: help, a golden image, and every bad input path.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "platform/io/npy.h"
+#include "tests/support/run_command.h"
+#include "tests/support/shared_data.h"
+
+namespace xfeat {
+namespace {
+
+using ::xfeat::testing::count_entries;
+using ::xfeat::testing::make_temp_dir;
+using ::xfeat::testing::run_command;
+
+const std::string kXfeat = XFEAT_CLI_PATH;
+
+TEST(XfeatCli, HelpOnEveryCommand) {
+  for (const char* cmd : {"--help", "extract --help", "bench --help"}) {
+    const auto r = run_command(kXfeat + " " + cmd);
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("usage: xfeat"), std::string::npos) << cmd << ": " << r.out;
+  }
+}
+
+TEST(XfeatCli, UnknownCommandAndOptionAreErrors) {
+  auto r = run_command(kXfeat + " frobnicate");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
+  r = run_command(kXfeat + " extract --top-kk 5 x.pgm");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("unknown option --top-kk"), std::string::npos) << r.err;
+  r = run_command(kXfeat + " extract --top-k 0 x.pgm");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--top-k takes a whole number"), std::string::npos) << r.err;
+}
+
+TEST(XfeatCli, ExtractWritesTheGoldenLayout) {
+  XFEAT_REQUIRE_SHARED(image, "golden/tum_00.pgm");
+  const std::string out = make_temp_dir("extract") + "/features";
+  const auto r = run_command(kXfeat + " extract " + image + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  io::NpyArray kp, sc, desc;
+  ASSERT_TRUE(io::read_npy(out + "/keypoints.npy", &kp).is_ok());
+  ASSERT_TRUE(io::read_npy(out + "/scores.npy", &sc).is_ok());
+  ASSERT_TRUE(io::read_npy(out + "/descriptors.npy", &desc).is_ok());
+  ASSERT_EQ(kp.shape.size(), 2u);
+  EXPECT_EQ(kp.shape[1], 2);
+  EXPECT_GT(kp.shape[0], 1000);
+  EXPECT_EQ(sc.shape[0], kp.shape[0]);
+  EXPECT_EQ(desc.shape[0], kp.shape[0]);
+  EXPECT_EQ(desc.shape[1], 64);
+  EXPECT_EQ(count_entries(out), 3) << "only the three arrays, no temporaries";
+}
+
+TEST(XfeatCli, ExtractSummaryAndTopK) {
+  XFEAT_REQUIRE_SHARED(image, "golden/graffiti_1.pgm");
+  const auto r = run_command(kXfeat + " extract " + image + " --top-k 100");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("100 keypoints"), std::string::npos) << r.out;
+}
+
+TEST(XfeatCli, ExtractReportsKeypointsInTheInputImagesPixels) {
+  // A 640x480 source is area-resized to the 480x360 graph; keypoints come back in 640x480 pixels.
+  XFEAT_REQUIRE_SHARED(image, "data/tum_fr2_desk/1311868169.163498.png");
+  const std::string out = make_temp_dir("extract_big");
+  const auto r = run_command(kXfeat + " extract " + image + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  io::NpyArray kp;
+  ASSERT_TRUE(io::read_npy(out + "/keypoints.npy", &kp).is_ok());
+  float max_x = 0, max_y = 0;
+  for (int64_t i = 0; i < kp.shape[0]; ++i) {
+    max_x = std::max(max_x, kp.f32[2 * i]);
+    max_y = std::max(max_y, kp.f32[2 * i + 1]);
+  }
+  EXPECT_GT(max_x, 480.0f);
+  EXPECT_LT(max_x, 640.0f);
+  EXPECT_GT(max_y, 360.0f);
+  EXPECT_LT(max_y, 480.0f);
+}
+
+TEST(XfeatCli, UnreadableImageIsAClearErrorWithNoOutput) {
+  const std::string dir = make_temp_dir("bad_image");
+  ASSERT_EQ(run_command("printf 'not an image' > " + dir + "/fake.png").exit_code, 0);
+  for (const std::string& input : {dir + "/fake.png", dir + "/missing.pgm"}) {
+    const std::string out = dir + "/out";
+    const auto r = run_command(kXfeat + " extract " + input + " --out " + out);
+    EXPECT_EQ(r.exit_code, 1) << input;
+    EXPECT_NE(r.err.find("xfeat extract: error:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(input), std::string::npos) << "the message names the file: " << r.err;
+    EXPECT_EQ(run_command("test -e " + out).exit_code, 1) << "no output directory for a failed extract";
+  }
+}
+
+}  // namespace
+}  // namespace xfeat

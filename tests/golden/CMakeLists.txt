@@ -1,0 +1,2 @@
+xfeat_add_test(test_golden_extraction SOURCES test_golden_extraction.cc
+  LIBS xfeat_runtime xfeat_model xfeat_platform)

@@ -1,0 +1,51 @@
+// f32_softmax_heatmap8__generic: PyTorch's softmax + the reference's permute/reshape on a small
+// grid, then the naive double reference on odd grids and the XFeat 44x60 cell grid.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "runtime/kernels/generic/kernels.h"
+#include "tests/kernels/kernel_test_data.h"
+#include "tests/kernels/naive_reference.h"
+#include "tests/kernels/torch_expected.h"
+
+namespace xfeat::kernels {
+namespace {
+
+using namespace xfeat::kernels::testing;
+
+constexpr int kLogits = 65;
+
+TEST(F32SoftmaxHeatmap8Generic, MatchesTorch) {
+  const std::vector<float> logits = pattern(kLogits * 2 * 2, 4.0f);
+  GuardedBuffer heat(16 * 16, kOutputGuard);
+  f32_softmax_heatmap8__generic(2, 2, logits.data(), heat.data());
+  ASSERT_TRUE(heat.guards_intact());
+  // ATen's vectorised exp and ours differ by ~1 ulp; probabilities are below 1.
+  for (size_t i = 0; i < heat.size(); ++i) {
+    ASSERT_NEAR(heat[i], torch_expected::kSoftmaxHeatmap2x2[i], 1e-7f) << "heat pixel " << i;
+  }
+}
+
+TEST(F32SoftmaxHeatmap8Generic, MatchesReference) {
+  std::mt19937 rng(kSeed);
+  for (int h : {1, 2, 3, 7, 44}) {
+    for (int w : {1, 2, 5, 13, 60}) {
+      GuardedBuffer logits(static_cast<size_t>(kLogits) * h * w);
+      // Large logits: without the max subtraction exp would overflow.
+      fill_uniform(logits.data(), logits.size(), -100.0f, 100.0f, rng);
+      GuardedBuffer heat(static_cast<size_t>(64) * h * w, kOutputGuard);
+      f32_softmax_heatmap8__generic(h, w, logits.data(), heat.data());
+      ASSERT_TRUE(heat.guards_intact()) << "h=" << h << " w=" << w;
+      std::vector<double> ref;
+      reference::softmax_heatmap8(h, w, logits.data(), ref);
+      for (size_t i = 0; i < ref.size(); ++i) {
+        ASSERT_NEAR(heat[i], ref[i], 1e-6 * ref[i] + 1e-30) << "h=" << h << " w=" << w << " heat pixel " << i;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace xfeat::kernels

@@ -1,0 +1,86 @@
+// The generic convolutions at XFeat's real layer shapes against the naive reference, and (disabled
+// by default) their single-thread time for one 480x352 frame:
+//   test_kernels --gtest_also_run_disabled_tests --gtest_filter='XFeatConvTiming.*'
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "runtime/kernels/generic/kernels.h"
+#include "tests/kernels/conv_tester.h"
+#include "tests/kernels/kernel_test_data.h"
+#include "tests/kernels/xfeat_conv_layers.h"
+
+namespace xfeat::kernels {
+namespace {
+
+using namespace xfeat::kernels::testing;
+
+// One layer per distinct kernel and shape regime; the naive reference costs seconds per frame.
+TEST(XFeatConvShapes, MatchReference) {
+  for (const char* name : {"block1.0", "block1.1", "block1.3", "block2.0", "block3.0", "block3.1", "block3.2",
+                           "block4.0", "block5.0", "block5.1", "block5.3", "keypoint_head.3", "heatmap_head.2"}) {
+    const XFeatConvLayer* layer = std::find_if(std::begin(kXFeatConvLayers), std::end(kXFeatConvLayers),
+                                               [&](const XFeatConvLayer& l) { return std::string(l.name) == name; });
+    ASSERT_NE(layer, std::end(kXFeatConvLayers)) << name;
+    SCOPED_TRACE(name);
+    ConvTester tester;
+    tester.kernel_size(layer->kernel).stride(layer->stride).in_c(layer->in_c).out_c(layer->out_c).h(layer->in_h)
+        .w(layer->in_w).relu();
+    if (layer->kernel == 1) {
+      tester.Test(f32_conv1x1__generic);
+    } else {
+      tester.Test(layer->stride == 1 ? f32_conv3x3s1p1__generic : f32_conv3x3s2p1__generic);
+    }
+    if (HasFatalFailure()) return;
+  }
+}
+
+void run_layer(const XFeatConvLayer& layer, const float* in, const float* weights, const float* bias, float* out) {
+  if (layer.kernel == 1) {
+    f32_conv1x1__generic(layer.in_c, layer.in_h * layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY);
+  } else if (layer.stride == 1) {
+    f32_conv3x3s1p1__generic(layer.in_c, layer.in_h, layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY);
+  } else {
+    f32_conv3x3s2p1__generic(layer.in_c, layer.in_h, layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY);
+  }
+}
+
+TEST(XFeatConvTiming, DISABLED_OneFrame) {
+  constexpr int kRepeats = 20;  // best of: the machine's noise, not the kernel's
+  std::mt19937 rng(kSeed);
+  double total_ms = 0.0, total_mac = 0.0;
+  std::printf("%-16s %-10s %9s %9s %9s\n", "layer", "kernel", "MMAC", "ms", "GMAC/s");
+  for (const XFeatConvLayer& layer : kXFeatConvLayers) {
+    std::vector<float> in(static_cast<size_t>(layer.in_c) * layer.in_h * layer.in_w);
+    std::vector<float> weights(static_cast<size_t>(layer.out_c) * layer.in_c * layer.kernel * layer.kernel);
+    std::vector<float> bias(layer.out_c);
+    const int out_h = out_size(layer, layer.in_h), out_w = out_size(layer, layer.in_w);
+    std::vector<float> out(static_cast<size_t>(layer.out_c) * out_h * out_w);
+    fill_uniform(in.data(), in.size(), 0.0f, 1.0f, rng);
+    fill_uniform(weights.data(), weights.size(), -0.1f, 0.1f, rng);
+    fill_uniform(bias.data(), bias.size(), -0.1f, 0.1f, rng);
+    double best_ms = INFINITY;
+    for (int r = 0; r < kRepeats; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      run_layer(layer, in.data(), weights.data(), bias.data(), out.data());
+      const auto stop = std::chrono::steady_clock::now();
+      best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(stop - start).count());
+    }
+    const double mac = multiply_adds(layer);
+    total_ms += best_ms;
+    total_mac += mac;
+    char kernel[16];
+    std::snprintf(kernel, sizeof(kernel), "%dx%ds%d", layer.kernel, layer.kernel, layer.stride);
+    std::printf("%-16s %-10s %9.2f %9.3f %9.2f\n", layer.name, kernel, mac / 1e6, best_ms, mac / best_ms / 1e6);
+  }
+  std::printf("%-16s %-10s %9.2f %9.3f %9.2f\n", "total", "", total_mac / 1e6, total_ms, total_mac / total_ms / 1e6);
+}
+
+}  // namespace
+}  // namespace xfeat::kernels

@@ -1,0 +1,10 @@
+# Matcher: the tile kernel against plain dot products, MNN semantics on hand-made descriptors
+# (threshold, ties, tile boundaries, empty and single inputs), the golden MNN matches of the three
+# golden pairs, and (own binary, it replaces operator new) no allocation per call.
+xfeat_add_test(test_match
+  SOURCES
+    f32_similarity_tile_test.cc
+    mnn_matcher_test.cc
+    mnn_golden_test.cc
+  LIBS xfeat_match xfeat_platform)
+xfeat_add_test(test_match_no_allocation SOURCES mnn_no_allocation_test.cc LIBS xfeat_match)

@@ -1,0 +1,1 @@
+xfeat_add_test(test_arena_planner SOURCES test_arena_planner.cc LIBS xfeat_codegen_lib)

@@ -1,0 +1,188 @@
+// Binary framing: byte layout as documented, bit-exact round trips, and detection of corrupted,
+// truncated and foreign frames.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "platform/stream/binary_decoder.h"
+#include "platform/stream/binary_format.h"
+#include "platform/stream/crc32.h"
+#include "tests/stream/random_frames.h"
+
+namespace xfeat::stream {
+namespace {
+
+using testing::fill_random_frame;
+
+std::vector<uint8_t> encode(const TrackFrame& f) {
+  std::vector<uint8_t> buf(binary_frame_bytes(f.capacity()));
+  size_t size = 0;
+  const Status s = encode_binary(f, buf.data(), buf.size(), &size);
+  EXPECT_TRUE(s.is_ok()) << s.message();
+  buf.resize(size);
+  return buf;
+}
+
+BinaryDecodeError decode_error(const std::vector<uint8_t>& bytes, size_t n, int capacity = 64) {
+  TrackFrame out(capacity);
+  size_t size = 0;
+  BinaryDecodeError error = BinaryDecodeError::kNone;
+  const Status s = decode_binary(bytes.data(), n, &out, &size, &error);
+  EXPECT_EQ(s.is_ok(), error == BinaryDecodeError::kNone) << s.message();
+  return error;
+}
+
+TEST(Binary, LayoutIsTheDocumentedOne) {
+  TrackFrame f(2);
+  f.frame = 0x0102030405060708ull;
+  f.t_capture_us = -2;
+  f.latency_ms = 1.5f;  // 0x3FC00000
+  f.count = 1;
+  f.points[0] = {0xA1B2C3D4u, 1.0f, 2.0f, -1.0f, 0.5f, 7, true};
+  f.has_homography = true;
+  f.homography[0] = 1.0;  // 0x3FF0000000000000
+  const std::vector<uint8_t> b = encode(f);
+
+  ASSERT_EQ(b.size(), 104u + 28u + 4u);
+  EXPECT_EQ(std::memcmp(b.data(), "XFMS", 4), 0);
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 4, b.begin() + 8)),
+            (std::vector<uint8_t>{1, 0, 1, 0}));  // version 1, flags: homography
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 8, b.begin() + 16)),
+            (std::vector<uint8_t>{8, 7, 6, 5, 4, 3, 2, 1}));
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 16, b.begin() + 24)),
+            (std::vector<uint8_t>{0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}));
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 24, b.begin() + 32)),
+            (std::vector<uint8_t>{0x00, 0x00, 0xC0, 0x3F, 1, 0, 0, 0}));
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 32, b.begin() + 40)),
+            (std::vector<uint8_t>{0, 0, 0, 0, 0, 0, 0xF0, 0x3F}));
+  const uint8_t* r = b.data() + 104;
+  EXPECT_EQ((std::vector<uint8_t>(r, r + 28)),
+            (std::vector<uint8_t>{0xD4, 0xC3, 0xB2, 0xA1,  0x00, 0x00, 0x80, 0x3F,
+                                  0x00, 0x00, 0x00, 0x40,  0x00, 0x00, 0x80, 0xBF,
+                                  0x00, 0x00, 0x00, 0x3F,  7, 0, 0, 0,  1, 0, 0, 0}));
+  const uint32_t crc = crc32(b.data(), 132);
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 132, b.end())),
+            (std::vector<uint8_t>{static_cast<uint8_t>(crc), static_cast<uint8_t>(crc >> 8),
+                                  static_cast<uint8_t>(crc >> 16),
+                                  static_cast<uint8_t>(crc >> 24)}));
+}
+
+TEST(Binary, RoundTripsRandomFramesBitExactly) {
+  const int counts[] = {0, 1, 3, 250, 4096};
+  uint32_t seed = 100;
+  for (int count : counts) {
+    for (int with_h = 0; with_h < 2; ++with_h) {
+      SCOPED_TRACE(::testing::Message() << "count " << count << " homography " << with_h);
+      TrackFrame sent(4096), back(4096);
+      fill_random_frame(seed++, count, with_h != 0, &sent);
+      const std::vector<uint8_t> bytes = encode(sent);
+      ASSERT_EQ(bytes.size(), binary_frame_bytes(count));
+      size_t size = 0;
+      const Status s = decode_binary(bytes.data(), bytes.size(), &back, &size);
+      ASSERT_TRUE(s.is_ok()) << s.message();
+      EXPECT_EQ(size, bytes.size());
+      EXPECT_EQ(back.frame, sent.frame);
+      EXPECT_EQ(back.t_capture_us, sent.t_capture_us);
+      EXPECT_EQ(back.latency_ms, sent.latency_ms);
+      ASSERT_EQ(back.count, sent.count);
+      for (int i = 0; i < count; ++i) {
+        const TrackedPoint& p = sent.points[i];
+        const TrackedPoint& q = back.points[i];
+        ASSERT_TRUE(p.track_id == q.track_id && p.x == q.x && p.y == q.y && p.prev_x == q.prev_x &&
+                    p.prev_y == q.prev_y && p.age == q.age && p.inlier == q.inlier)
+            << "track " << i;
+      }
+      EXPECT_EQ(back.has_homography, sent.has_homography);
+      for (int i = 0; i < 9; ++i) EXPECT_EQ(back.homography[i], sent.homography[i]);
+    }
+  }
+}
+
+TEST(Binary, ConcatenatedFramesDecodeOneAfterAnother) {
+  std::vector<uint8_t> stream;
+  TrackFrame f(32);
+  for (uint32_t i = 0; i < 10; ++i) {
+    fill_random_frame(i, static_cast<int>(i * 3), i % 2 == 0, &f);
+    const std::vector<uint8_t> one = encode(f);
+    stream.insert(stream.end(), one.begin(), one.end());
+  }
+  size_t offset = 0;
+  for (uint32_t i = 0; i < 10; ++i) {
+    size_t size = 0;
+    ASSERT_TRUE(decode_binary(stream.data() + offset, stream.size() - offset, &f, &size).is_ok());
+    EXPECT_EQ(f.frame, i);
+    EXPECT_EQ(f.count, static_cast<int>(i * 3));
+    offset += size;
+  }
+  EXPECT_EQ(offset, stream.size());
+}
+
+TEST(Binary, EveryFlippedBitIsDetected) {
+  TrackFrame f(8);
+  fill_random_frame(7, 5, true, &f);
+  const std::vector<uint8_t> good = encode(f);
+  for (size_t byte = 0; byte < good.size(); ++byte) {
+    for (int bit = 0; bit < 8; ++bit) {
+      std::vector<uint8_t> bad = good;
+      bad[byte] ^= static_cast<uint8_t>(1u << bit);
+      const BinaryDecodeError error = decode_error(bad, bad.size());
+      ASSERT_NE(error, BinaryDecodeError::kNone) << "byte " << byte << " bit " << bit;
+      // Outside the fields checked before the CRC, the CRC is what catches it.
+      const bool checked_before_crc = byte < 6 || (byte >= 28 && byte < 32);
+      if (!checked_before_crc) {
+        EXPECT_EQ(error, BinaryDecodeError::kBadCrc) << "byte " << byte << " bit " << bit;
+      }
+    }
+  }
+}
+
+TEST(Binary, FieldsCheckedBeforeTheCrcGiveTheirOwnReason) {
+  TrackFrame f(8);
+  fill_random_frame(8, 5, false, &f);
+  const std::vector<uint8_t> good = encode(f);
+  std::vector<uint8_t> bad = good;
+  bad[0] = 'Y';
+  EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kBadMagic);
+  bad = good;
+  bad[4] = 2;
+  EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kBadVersion);
+  bad = good;
+  bad[31] = 0x7F;  // count of ~2 billion
+  EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kBadCount);
+  bad = good;
+  bad[28] = 4;  // count 5 -> 4: the frame now looks 28 bytes shorter; its CRC is wrong
+  EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kBadCrc);
+  bad[28] = 6;  // 5 -> 6: looks longer than the bytes available
+  EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kTruncated);
+  // Valid, but more records than the output can hold.
+  EXPECT_EQ(decode_error(good, good.size(), /*capacity=*/4), BinaryDecodeError::kBadCount);
+  // Text is not a frame, even a short piece of it.
+  const std::vector<uint8_t> text = {'{', '"', 'f'};
+  EXPECT_EQ(decode_error(text, text.size()), BinaryDecodeError::kBadMagic);
+}
+
+TEST(Binary, EveryTruncationIsReportedAsTruncated) {
+  TrackFrame f(8);
+  fill_random_frame(9, 6, true, &f);
+  const std::vector<uint8_t> good = encode(f);
+  for (size_t n = 0; n < good.size(); ++n) {
+    EXPECT_EQ(decode_error(good, n), BinaryDecodeError::kTruncated) << n << " bytes";
+  }
+  EXPECT_EQ(decode_error(good, good.size()), BinaryDecodeError::kNone);
+}
+
+TEST(Binary, EncoderRefusesASmallBufferAndABadCount) {
+  TrackFrame f(8);
+  fill_random_frame(3, 8, false, &f);
+  std::vector<uint8_t> buf(binary_frame_bytes(8) - 1);
+  size_t size = 99;
+  EXPECT_FALSE(encode_binary(f, buf.data(), buf.size(), &size).is_ok());
+  EXPECT_EQ(size, 0u);
+  f.count = 9;
+  buf.resize(binary_frame_bytes(9));
+  EXPECT_FALSE(encode_binary(f, buf.data(), buf.size(), &size).is_ok());
+}
+
+}  // namespace
+}  // namespace xfeat::stream
