@@ -4,5 +4,12 @@ add_library(xfeat_cli_support STATIC command_line.cc image_frame.cc)
 target_include_directories(xfeat_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(xfeat_cli_support PUBLIC xfeat_platform xfeat_image)
 
-add_executable(xfeat main.cc extract_command.cc)
-target_link_libraries(xfeat PRIVATE xfeat_cli_support xfeat_bench xfeat_runtime xfeat_model xfeat_platform)
+add_executable(xfeat
+  main.cc
+  extract_command.cc
+  match_command.cc
+  track_command.cc
+  track_drawing.cc
+  devices_command.cc)
+target_link_libraries(xfeat PRIVATE
+  xfeat_cli_support xfeat_bench xfeat_runtime xfeat_model xfeat_platform xfeat_capture xfeat_stream)

@@ -7,6 +7,9 @@ namespace xfeat::cli {
 
 int extract_command(int argc, char** argv);
 int bench_command(int argc, char** argv);
+int match_command(int argc, char** argv);
+int track_command(int argc, char** argv);
+int devices_command(int argc, char** argv);
 
 // Prints "xfeat COMMAND: error: MESSAGE" to stderr and returns the failure exit code.
 int fail(const char* command, const Status& status);

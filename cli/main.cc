@@ -11,6 +11,9 @@ constexpr char kHelp[] =
     "usage: xfeat COMMAND [ARGS]   (xfeat COMMAND --help for details)\n"
     "\n"
     "  extract IMAGE   detect XFeat keypoints and descriptors in one image\n"
+    "  match IMG1 IMG2 match two images (mutual nearest neighbours)\n"
+    "  track           track matches over an image sequence or a camera, as a stream\n"
+    "  devices         list cameras with their formats and sizes\n"
     "  bench           time extraction on this machine\n"
     "  version         print the build's graph, weights and capacity\n";
 
@@ -34,6 +37,9 @@ int main(int argc, char** argv) {
   const char* command = argv[1];
   if (!std::strcmp(command, "extract")) return extract_command(argc - 2, argv + 2);
   if (!std::strcmp(command, "bench")) return bench_command(argc - 2, argv + 2);
+  if (!std::strcmp(command, "match")) return match_command(argc - 2, argv + 2);
+  if (!std::strcmp(command, "track")) return track_command(argc - 2, argv + 2);
+  if (!std::strcmp(command, "devices")) return devices_command(argc - 2, argv + 2);
   if (!std::strcmp(command, "version") || !std::strcmp(command, "--version")) {
     const xfeat::GraphDesc& g = xfeat::model::default_graph();
     std::printf("xfeat-edge 0.1.0: graph %s (network %dx%d), arena %zu bytes, top-k capacity %d\nweights: %s\n",

@@ -48,7 +48,16 @@ LoadedWeights load_weight_files(const std::vector<std::string>& paths) {
     const std::vector<uint8_t> bytes = read_file(path);
     // A zip archive (torch.save) starts with a local file header; anything else is tried as ONNX.
     const bool is_zip = bytes.size() >= 4 && std::memcmp(bytes.data(), "PK\x03\x04", 4) == 0;
-    TensorMap tensors = is_zip ? read_checkpoint(bytes, path) : read_onnx(bytes, path);
+    TensorMap tensors;
+    if (is_zip) {
+      tensors = read_checkpoint(bytes, path);
+    } else {
+      try {
+        tensors = read_onnx(bytes, path);
+      } catch (const CodegenError& e) {
+        throw CodegenError(std::string(e.what()) + "; it is not a PyTorch checkpoint (zip) either");
+      }
+    }
     for (auto& [name, tensor] : tensors)
       if (!loaded.tensors.emplace(name, std::move(tensor)).second)
         throw CodegenError(path + ": tensor " + name + " is also in an earlier weights file");

@@ -39,7 +39,9 @@ class CaptureThread {
  public:
   struct Options {
     int max_held_frames = 1;        // frames the consumer may hold at once
-    int source_timeout_ms = 3000;   // one next() call; longer without a frame is an error
+    // One next() call; longer without a frame is the source's timeout error, which ends the
+    // thread. Negative: no limit, but then stop() waits for the source's next frame.
+    int source_timeout_ms = 3000;
   };
 
   // `source` is not owned and must outlive the CaptureThread; start() starts it, stop() stops it.

@@ -25,8 +25,9 @@ bool libcamera_support_built();
 Status open_libcamera_source(int index, int frame_w, int frame_h, FitMode fit, int buffer_count,
                              std::unique_ptr<FrameSource>* out);
 
-// One line per camera libcamera sees ("libcamera:0  /base/soc/i2c0mux/i2c@1/imx219@10"), or why
-// there are none; for `xfeat devices`.
+// One line per camera libcamera sees ("libcamera:0  /base/soc/i2c0mux/i2c@1/imx219@10  (imx219)"),
+// or why there are none; for `xfeat devices`. libcamera allows one camera manager per process:
+// call it while no libcamera source is started.
 std::string list_libcamera_cameras();
 
 }  // namespace xfeat::capture

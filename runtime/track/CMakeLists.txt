@@ -1,6 +1,8 @@
 # Tracking: frame-to-frame (or to a reference frame) matches into persistent tracks, with RANSAC
 # geometric verification (homography, fundamental matrix) in fixed-size Eigen.
-find_package(Eigen3 REQUIRED NO_MODULE)
+# Eigen is header-only and architecture-independent: a cross build may take the build host's copy
+# (the aarch64 toolchain otherwise searches packages only under its sysroot).
+find_package(Eigen3 REQUIRED NO_MODULE CMAKE_FIND_ROOT_PATH_BOTH)
 add_library(xfeat_track STATIC
   homography_dlt.cc
   fundamental_solvers.cc
