@@ -26,12 +26,11 @@ endif()
 
 include(cmake/SharedData.cmake)   # XFEAT_SHARED: where ../shared (weights, goldens, data) lives
 
-# Libraries, bottom-up: codegen only runs on the build host; runtime/platform run on the device.
+# Libraries, bottom-up: codegen only runs on the build host (cross builds take only its
+# dependency-free xfeat_codegen_model); runtime/platform run on the device.
 add_subdirectory(runtime)
 add_subdirectory(platform)
-if(NOT CMAKE_CROSSCOMPILING)
-  add_subdirectory(codegen)
-endif()
+add_subdirectory(codegen)
 include(cmake/GeneratedModel.cmake) # runs xfeat-codegen: target xfeat_model
 add_subdirectory(cli)
 add_subdirectory(bench)

@@ -6,7 +6,7 @@ XFEAT_SHARED ?= $(abspath ../shared)
 WERROR ?= $(if $(filter true 1,$(CI)),ON,OFF)
 CMAKE_ARGS ?=
 
-.PHONY: deps configure build demo test bench clean
+.PHONY: deps configure build demo test test-aarch64 bench clean
 
 deps:
 	scripts/install-deps.sh
@@ -18,14 +18,26 @@ configure: deps
 build: configure
 	cmake --build $(BUILD)
 
+# The main job: track a camera when there is one, else the TUM sequence of ../shared, writing the
+# match stream and one picture per frame.
+SOURCE ?= $(if $(wildcard /dev/video0),v4l2:/dev/video0,images:$(XFEAT_SHARED)/data/tum_fr2_desk)
 demo: build
-	$(BUILD)/bin/xfeat extract $(XFEAT_SHARED)/golden/tum_00.pgm
+	$(BUILD)/bin/xfeat track --source $(SOURCE) --out $(BUILD)/track.jsonl --draw $(BUILD)/track_draw
+	@echo "match stream: $(BUILD)/track.jsonl, pictures: $(BUILD)/track_draw/"
 
 test: build
 	cd $(BUILD) && XFEAT_SHARED=$(XFEAT_SHARED) ctest --output-on-failure -j2
+
+# The same suite as aarch64 (Cortex-A53) code under qemu-aarch64: xfeat-codegen from the host
+# build, a cross build in $(CROSS_BUILD), ctest there (scripts/test-aarch64.sh).
+CROSS_BUILD ?= $(BUILD)-aarch64
+test-aarch64: configure
+	scripts/install-deps.sh --cross-aarch64
+	HOST_BUILD=$(BUILD) CROSS_BUILD=$(CROSS_BUILD) WERROR=$(WERROR) XFEAT_SHARED=$(XFEAT_SHARED) \
+	  scripts/test-aarch64.sh
 
 bench: build
 	$(BUILD)/bin/xfeat bench --frames 50
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(CROSS_BUILD)

@@ -10,6 +10,7 @@
 
 #include "cli/command_line.h"
 #include "cli/commands.h"
+#include "bench/star_bench.h"
 #include "cli/image_frame.h"
 #include "runtime/extractor.h"
 #include "xfeat_model.h"
@@ -18,14 +19,16 @@ namespace xfeat::cli {
 namespace {
 
 constexpr char kHelp[] =
-    "usage: xfeat bench [--frames N] [--warmup N] [--image FILE] [--json]\n"
+    "usage: xfeat bench [--frames N] [--warmup N] [--image FILE] [--star] [--json]\n"
     "\n"
     "Runs the extractor (network and keypoint selection) on one frame N times, single thread,\n"
     "and reports the median and 90th percentile time per frame, arena bytes and peak RSS.\n"
     "  --frames N     timed frames (default 50)\n"
     "  --warmup N     untimed frames first (default 3)\n"
     "  --image FILE   frame to use (default $XFEAT_SHARED/golden/tum_00.pgm, else a synthetic pattern)\n"
-    "  --json         one JSON object on stdout instead of text\n";
+    "  --json         one JSON object on stdout instead of text\n"
+    "  --star         XFeat* instead: time per frame pair (N pairs), the default frame paired with\n"
+    "                 golden/tum_05.pgm, an --image with a copy of itself shifted by a few pixels\n";
 
 const char* arch_name() {
 #if defined(__aarch64__)
@@ -65,7 +68,7 @@ double percentile(std::vector<double> v, double p) {
 int bench_command(int argc, char** argv) {
   CommandLine cl;
   Status s = cl.parse(argc, argv, {{"--frames", true}, {"--warmup", true}, {"--image", true}, {"--json", false},
-                                   {"--help", false}});
+                                   {"--star", false}, {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -93,6 +96,16 @@ int bench_command(int argc, char** argv) {
   } else {
     s = load_image_frame(source, extractor.frame_width(), extractor.frame_height(), &img);
     if (!s) return fail("bench", s);
+  }
+
+  if (cl.has("--star")) {
+    // The default frame's golden partner when that frame is the golden tum_00.
+    const std::string golden_suffix = "/golden/tum_00.pgm";
+    std::string partner;
+    if (cl.get("--image").empty() && source.size() > golden_suffix.size() &&
+        source.compare(source.size() - golden_suffix.size(), golden_suffix.size(), golden_suffix) == 0)
+      partner = source.substr(0, source.size() - golden_suffix.size()) + "/golden/tum_05.pgm";
+    return star_bench(img, source, partner, frames, warmup, cl.has("--json"));
   }
 
   Features features;

@@ -8,8 +8,9 @@ add_executable(xfeat
   main.cc
   extract_command.cc
   match_command.cc
+  star_match.cc
   track_command.cc
   track_drawing.cc
   devices_command.cc)
 target_link_libraries(xfeat PRIVATE
-  xfeat_cli_support xfeat_bench xfeat_runtime xfeat_model xfeat_platform xfeat_capture xfeat_stream)
+  xfeat_cli_support xfeat_bench xfeat_runtime xfeat_star xfeat_model xfeat_platform xfeat_capture xfeat_stream)

@@ -5,6 +5,7 @@
 #include "cli/command_line.h"
 #include "cli/commands.h"
 #include "cli/image_frame.h"
+#include "cli/star_match.h"
 #include "runtime/extractor.h"
 #include "runtime/match/mnn_matcher.h"
 #include "xfeat_model.h"
@@ -13,7 +14,7 @@ namespace xfeat::cli {
 namespace {
 
 constexpr char kHelp[] =
-    "usage: xfeat match IMG1 IMG2 [--top-k N] [--min-cossim C] [--format txt|json]\n"
+    "usage: xfeat match IMG1 IMG2 [--top-k N] [--min-cossim C] [--star] [--format txt|json]\n"
     "\n"
     "Extracts XFeat features from both images and matches them by mutual nearest neighbours on\n"
     "cosine similarity (the published match_xfeat). Each match is printed as `x0 y0 x1 y1`, in\n"
@@ -21,6 +22,8 @@ constexpr char kHelp[] =
     "\n"
     "  --top-k N        keypoints per image (default and maximum: the build's capacity)\n"
     "  --min-cossim C   also require similarity above C (default: none; the real-time demo uses 0.82)\n"
+    "  --star           semi-dense XFeat* instead (match_star: scales 0.6 and 1.3, top-k 10000, refined\n"
+    "                   matches of confidence > 0.25); --top-k and --min-cossim do not apply\n"
     "  --format F       txt (default): one match per line; json: {\"matches\": [[x0,y0,x1,y1], ...]}\n";
 
 struct ImageFeatures {
@@ -38,7 +41,8 @@ Status extract_image(Extractor& extractor, const std::string& path, ImageFeature
 
 int match_command(int argc, char** argv) {
   CommandLine cl;
-  Status s = cl.parse(argc, argv, {{"--top-k", true}, {"--min-cossim", true}, {"--format", true}, {"--help", false}});
+  Status s = cl.parse(argc, argv, {{"--top-k", true}, {"--min-cossim", true}, {"--format", true}, {"--star", false},
+                                   {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -50,7 +54,10 @@ int match_command(int argc, char** argv) {
   const std::string format = cl.get("--format", "txt");
   if (s && format != "txt" && format != "json") s = Status::error("--format takes txt or json, got '%s'", format.c_str());
   if (s && cl.positionals().size() != 2) s = Status::error("match takes two images IMG1 IMG2 (see --help)");
+  if (s && cl.has("--star") && (cl.has("--top-k") || cl.has("--min-cossim")))
+    s = Status::error("--star takes neither --top-k nor --min-cossim");
   if (!s) return fail("match", s);
+  if (cl.has("--star")) return star_match_images(cl.positionals()[0], cl.positionals()[1], format == "json");
 
   Extractor extractor(model::default_graph(), options);
   ImageFeatures a, b;

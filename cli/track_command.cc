@@ -147,7 +147,10 @@ int track_command(int argc, char** argv) {
   if (s) s = parse_options(cl, &ex_options, &tr_options, &reference_frame, &max_frames);
   stream::StreamFormat format = stream::StreamFormat::kJsonl;
   const std::string format_name = cl.get("--format", "jsonl");
-  if (s) s = stream::parse_stream_format(format_name == "bin" ? "binary" : format_name.c_str(), &format);
+  if (s && format_name == "bin")
+    format = stream::StreamFormat::kBinary;
+  else if (s && format_name != "jsonl")
+    s = Status::error("--format takes jsonl or bin, got '%s'", format_name.c_str());
   if (s && !cl.positionals().empty()) s = Status::error("track takes no positional arguments (see --help)");
   std::string source_uri = cl.get("--source");
   if (s && source_uri.empty()) {
@@ -157,13 +160,17 @@ int track_command(int argc, char** argv) {
     source_uri = "v4l2:" + camera;
   }
   const std::string draw_dir = cl.get("--draw");
-  if (s && !draw_dir.empty()) s = make_dir(draw_dir);
   if (!s) return fail("track", s);
   if (reference_frame >= 0) tr_options.mode = TrackingMode::kReferenceFrame;
 
   Extractor extractor(model::default_graph(), ex_options);
   FrameFeed feed;
   s = feed.open(source_uri, extractor.frame_width(), extractor.frame_height());
+  // The first frame is read before any output exists, so a source that fails at once (missing
+  // device, unreadable first image) leaves no empty stream file or drawing directory behind.
+  capture::CapturedFrame frame;
+  if (s) s = feed.next(&frame);
+  if (s && !draw_dir.empty()) s = make_dir(draw_dir);
   std::unique_ptr<stream::MatchSink> sink;
   if (s) s = stream::open_sink(cl.get("--out", "-").c_str(), stream::SinkOptions{}, &sink);
   if (!s) {
@@ -182,51 +189,51 @@ int track_command(int argc, char** argv) {
   Summary sum;
   const auto start = std::chrono::steady_clock::now();
   auto last_progress = start;
-  for (uint64_t index = 0; s && (max_frames == 0 || index < static_cast<uint64_t>(max_frames)); ++index) {
-    capture::CapturedFrame frame;
-    s = feed.next(&frame);
-    if (!s || frame.end_of_stream) break;
+  for (uint64_t index = 0; s && !frame.end_of_stream; ++index) {
     const int64_t got_us = capture::monotonic_us();
     s = extractor.extract(frame.image, features);
-    if (s && reference_frame >= 0 && index < static_cast<uint64_t>(reference_frame)) {
-      feed.release(frame);  // frames before the reference are read, not tracked
-      continue;
+    const bool before_reference = reference_frame >= 0 && index < static_cast<uint64_t>(reference_frame);
+    if (s && !before_reference) {  // frames before the reference are read, not tracked
+      if (reference_frame >= 0 && index == static_cast<uint64_t>(reference_frame)) s = tracker.set_reference(features);
+      if (s) s = tracker.update(features, &out);
+      if (s && !draw_dir.empty()) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/frame_%06llu.png", static_cast<unsigned long long>(index));
+        s = drawing.draw_and_write(frame.image, out, draw_dir + name);
+      }
+      if (s) {
+        out.frame = index;
+        out.t_capture_us = frame.t_capture_us;
+        to_source_pixels(frame.source, &out);
+        // Cameras stamp frames with CLOCK_MONOTONIC, so latency is capture to output; files have no
+        // capture clock, so it is read to output.
+        const int64_t now_us = capture::monotonic_us();
+        out.latency_ms = static_cast<float>((now_us - (feed.live() ? frame.t_capture_us : got_us)) / 1000.0);
+        s = encoder.encode(out);
+      }
+      if (s) s = sink->write(encoder.data(), encoder.size());
+      if (s) {
+        ++sum.frames;
+        sum.tracked += out.count;
+      }
     }
-    if (s && reference_frame >= 0 && index == static_cast<uint64_t>(reference_frame)) s = tracker.set_reference(features);
-    if (s) s = tracker.update(features, &out);
-    if (s && !draw_dir.empty()) {
-      char name[64];
-      std::snprintf(name, sizeof name, "/frame_%06llu.png", static_cast<unsigned long long>(index));
-      s = drawing.draw_and_write(frame.image, out, draw_dir + name);
-    }
-    if (s) {
-      out.frame = index;
-      out.t_capture_us = frame.t_capture_us;
-      to_source_pixels(frame.source, &out);
-      // Cameras stamp frames with CLOCK_MONOTONIC, so latency is capture to output; files have no
-      // capture clock, so it is read to output.
-      const int64_t now_us = capture::monotonic_us();
-      out.latency_ms = static_cast<float>((now_us - (feed.live() ? frame.t_capture_us : got_us)) / 1000.0);
-      s = encoder.encode(out);
-    }
-    if (s) s = sink->write(encoder.data(), encoder.size());
     feed.release(frame);
-    if (!s) break;
-    ++sum.frames;
-    sum.tracked += out.count;
     const auto now = std::chrono::steady_clock::now();
-    if (!quiet && now - last_progress > std::chrono::seconds(2)) {
+    if (s && !quiet && now - last_progress > std::chrono::seconds(2)) {
       last_progress = now;
       std::fprintf(stderr, "xfeat track: frame %llu, %d tracks, %.1f FPS\n", static_cast<unsigned long long>(index),
                    out.count, sum.frames / std::chrono::duration<double>(now - start).count());
     }
+    if (s && max_frames > 0 && index + 1 >= static_cast<uint64_t>(max_frames)) break;
+    if (s) s = feed.next(&frame);
   }
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Per-client figures first: close() frees the client slots.
+  const stream::SinkStats stats = sink->stats();
   const Status closed = sink->close();
   feed.stop();
   if (s && !closed) s = closed;
 
-  const stream::SinkStats stats = sink->stats();
   const uint64_t ids = tracker.next_track_id();
   std::fprintf(stderr,
                "xfeat track: %llu frames in %.2f s (%.2f FPS), %.1f tracks/frame, mean track length %.2f frames, "

@@ -30,8 +30,28 @@ if(CMAKE_CROSSCOMPILING)
     message(FATAL_ERROR "Cross build: set -DXFEAT_HOST_CODEGEN=<host build>/bin/xfeat-codegen")
   endif()
   set(_xfeat_codegen "${XFEAT_HOST_CODEGEN}")
+  set(_xfeat_codegen_depends "${XFEAT_HOST_CODEGEN}")  # a rebuilt host codegen regenerates
 else()
   set(_xfeat_codegen $<TARGET_FILE:xfeat-codegen>)
+  set(_xfeat_codegen_depends xfeat-codegen)
+endif()
+
+# Kernel ISA of the generated graphs (codegen --isa, codegen/emit/kernel_selection.h): neon for
+# aarch64 targets, whose builds compile runtime/kernels/arm/; generic (the portable kernels)
+# otherwise. Ops without a NEON kernel run the generic one either way.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  set(_xfeat_isa_default neon)
+else()
+  set(_xfeat_isa_default generic)
+endif()
+set(XFEAT_ISA "${_xfeat_isa_default}" CACHE STRING "Kernels of the generated graph: generic or neon")
+set_property(CACHE XFEAT_ISA PROPERTY STRINGS generic neon)
+if(NOT XFEAT_ISA MATCHES "^(generic|neon)$")
+  message(FATAL_ERROR "XFEAT_ISA must be generic or neon, got '${XFEAT_ISA}'")
+endif()
+if(XFEAT_ISA STREQUAL "neon" AND NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  message(FATAL_ERROR "XFEAT_ISA=neon needs an aarch64 target (CMAKE_SYSTEM_PROCESSOR is "
+    "${CMAKE_SYSTEM_PROCESSOR}): the NEON kernels are built only there")
 endif()
 
 if(NOT XFEAT_FRAME_SIZE MATCHES "^([0-9]+)x([0-9]+)$")
@@ -47,16 +67,23 @@ endforeach()
 set(_gen_outputs
   "${_gen}/xfeat_model.h" "${_gen}/xfeat_weights.cc"
   "${_gen}/xfeat_graph_${XFEAT_FRAME_SIZE}.cc" "${_gen}/plan.json")
+# XFeat*: the dense graphs at scales 0.6 and 1.3, and the fine_matcher MLP.
+set(_gen_star_sources
+  "${_gen}/xfeat_dense_graph_${XFEAT_FRAME_SIZE}_s0_6.cc" "${_gen}/xfeat_dense_graph_${XFEAT_FRAME_SIZE}_s1_3.cc"
+  "${_gen}/xfeat_fine_matcher.cc")
+list(APPEND _gen_outputs ${_gen_star_sources}
+  "${_gen}/plan_dense_${XFEAT_FRAME_SIZE}_s0_6.json" "${_gen}/plan_dense_${XFEAT_FRAME_SIZE}_s1_3.json")
 add_custom_command(
   OUTPUT ${_gen_outputs}
-  COMMAND ${_xfeat_codegen} ${_weight_args} --frame-size ${XFEAT_FRAME_SIZE} --out "${_gen}"
-  DEPENDS ${XFEAT_WEIGHTS} $<$<NOT:$<BOOL:${CMAKE_CROSSCOMPILING}>>:xfeat-codegen>
-  COMMENT "xfeat-codegen: ${XFEAT_FRAME_SIZE} graph from ${XFEAT_WEIGHTS}"
+  COMMAND ${_xfeat_codegen} ${_weight_args} --frame-size ${XFEAT_FRAME_SIZE} --isa ${XFEAT_ISA} --out "${_gen}"
+  DEPENDS ${XFEAT_WEIGHTS} ${_xfeat_codegen_depends}
+  COMMENT "xfeat-codegen: ${XFEAT_FRAME_SIZE} graph (${XFEAT_ISA} kernels) from ${XFEAT_WEIGHTS}"
   VERBATIM)
 
-add_library(xfeat_model STATIC "${_gen}/xfeat_weights.cc" "${_gen}/xfeat_graph_${XFEAT_FRAME_SIZE}.cc")
+add_library(xfeat_model STATIC "${_gen}/xfeat_weights.cc" "${_gen}/xfeat_graph_${XFEAT_FRAME_SIZE}.cc"
+  ${_gen_star_sources})
 target_include_directories(xfeat_model PUBLIC "${_gen}" ${PROJECT_SOURCE_DIR})
-target_link_libraries(xfeat_model PUBLIC xfeat_kernels)
+target_link_libraries(xfeat_model PUBLIC xfeat_kernels xfeat_threads)  # run() splits layers over a ThreadPool
 # The weights file is one large initialiser: optimising it is wasted time.
 set_source_files_properties("${_gen}/xfeat_weights.cc" PROPERTIES COMPILE_OPTIONS "-O0;-g0")
 set(XFEAT_PLAN_JSON "${_gen}/plan.json")

@@ -1,29 +1,15 @@
 #include "codegen/load_weights.h"
 
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 
 #include "codegen/codegen_error.h"
 #include "codegen/io/checkpoint_reader.h"
+#include "codegen/io/file_bytes.h"
 #include "codegen/io/onnx_reader.h"
 
 namespace xfeat::codegen {
 namespace {
-
-std::vector<uint8_t> read_file(const std::string& path) {
-  FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw CodegenError("cannot open weights " + path + ": " + std::strerror(errno));
-  std::vector<uint8_t> bytes;
-  uint8_t chunk[1 << 16];
-  size_t n;
-  while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0) bytes.insert(bytes.end(), chunk, chunk + n);
-  const bool failed = std::ferror(f);
-  std::fclose(f);
-  if (failed) throw CodegenError("cannot read weights " + path);
-  if (bytes.empty()) throw CodegenError("weights file " + path + " is empty");
-  return bytes;
-}
 
 // Identifies the weights in generated files; not a security hash.
 std::string fnv1a64(const std::vector<uint8_t>& bytes) {
@@ -45,7 +31,8 @@ LoadedWeights load_weight_files(const std::vector<std::string>& paths) {
   if (paths.empty()) throw CodegenError("no weights given (--weights FILE)");
   LoadedWeights loaded;
   for (const std::string& path : paths) {
-    const std::vector<uint8_t> bytes = read_file(path);
+    const std::vector<uint8_t> bytes = read_file_bytes(path);
+    if (bytes.empty()) throw CodegenError("weights file " + path + " is empty");
     // A zip archive (torch.save) starts with a local file header; anything else is tried as ONNX.
     const bool is_zip = bytes.size() >= 4 && std::memcmp(bytes.data(), "PK\x03\x04", 4) == 0;
     TensorMap tensors;

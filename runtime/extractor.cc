@@ -12,7 +12,8 @@ Extractor::Extractor(const GraphDesc& graph, ExtractorOptions options)
     : graph_(graph),
       options_(options),
       arena_(static_cast<uint8_t*>(::operator new[](graph.arena_bytes, std::align_val_t(64)))),
-      selector_(graph.net_w, graph.net_h, kDefaultTopK) {
+      selector_(graph.net_w, graph.net_h, kDefaultTopK),
+      pool_(options.threads > 0 ? options.threads : ThreadPool::hardware_threads()) {
   static_assert(alignof(std::max_align_t) <= 64, "arena alignment");
 }
 
@@ -36,7 +37,7 @@ Status Extractor::extract(const uint8_t* gray, int stride_bytes, Features& out) 
   if (out.capacity() < options_.top_k)
     return Status::error("Features capacity %d is below top_k %d", out.capacity(), options_.top_k);
 
-  graph_.run(gray, stride_bytes, arena_.get());
+  graph_.run(gray, stride_bytes, arena_.get(), pool_, hooks_);
 
   SparseMaps maps{dense(graph_.heatmap), dense(graph_.reliability), dense(graph_.descriptor_map), graph_.net_w,
                   graph_.net_h};

@@ -14,12 +14,16 @@
 #include "runtime/image/gray_image.h"
 #include "runtime/postprocess/sparse_keypoints.h"
 #include "runtime/status.h"
+#include "runtime/threads/thread_pool.h"
 
 namespace xfeat {
 
 struct ExtractorOptions {
   int top_k = kDefaultTopK;              // keypoints kept per frame, at most the capacity
   float detection_threshold = 0.05f;     // heatmap probability a keypoint must exceed
+  // Threads each layer is split over (the calling thread included), created with the extractor;
+  // 0: all cores (std::thread::hardware_concurrency). Results do not depend on it.
+  int threads = 0;
 };
 
 class Extractor {
@@ -41,6 +45,11 @@ class Extractor {
   const ExtractorOptions& options() const { return options_; }
   size_t arena_bytes() const { return graph_.arena_bytes; }
   size_t scratch_bytes() const { return selector_.scratch_bytes(); }
+  int threads() const { return pool_.threads(); }
+
+  // Profiling: per-op callbacks for every following extract() (nullptr: off, the default). The
+  // hooks must outlive their use; graph().ops describes the ops they are called for.
+  void set_run_hooks(const RunHooks* hooks) { hooks_ = hooks; }
 
   // Dense outputs of the last extract(), valid until the next one: views into the arena.
   const float* dense(const ArenaTensor& tensor) const {
@@ -56,6 +65,8 @@ class Extractor {
   ExtractorOptions options_;
   std::unique_ptr<uint8_t[], AlignedFree> arena_;
   SparseKeypointSelector selector_;
+  ThreadPool pool_;
+  const RunHooks* hooks_ = nullptr;
 };
 
 }  // namespace xfeat

@@ -2,6 +2,7 @@
 // that filling them per frame never allocates.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace xfeat {

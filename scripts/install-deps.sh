@@ -3,6 +3,9 @@
 # with sudo available). Safe to run again: apt-get skips what is already there.
 #   --with-reference   also the PyTorch reference pipeline's packages (python3-torch, opencv), for
 #                      ../shared/tools/xfeat_reference.py, xfeat_eval.py and bench/reference_bench.py
+#   --cross-aarch64    also the aarch64 cross build and its emulated test run (scripts/test-aarch64.sh):
+#                      Debian's cross g++, qemu-user (no binfmt_misc needed) and GoogleTest's sources;
+#                      stb and Eigen come from the host packages above (see platform/, tests/)
 set -euo pipefail
 
 packages=(
@@ -16,16 +19,24 @@ packages=(
   python3 python3-numpy             # test fixtures and the evaluation scripts
 )
 reference=(python3-torch python3-opencv)
+cross_aarch64=(
+  g++-aarch64-linux-gnu             # cross compiler, with libc6-dev-arm64-cross and libstdc++ for arm64
+  qemu-user                         # qemu-aarch64: ctest's emulator in the cross build
+  googletest                        # GoogleTest sources (/usr/src/googletest), built for the target
+)
 
 with_reference=0
+with_cross=0
 for arg in "$@"; do
   case "$arg" in
     --with-reference) with_reference=1 ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    --cross-aarch64) with_cross=1 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
     *) echo "install-deps.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done
 [ "$with_reference" = 1 ] && packages+=("${reference[@]}")
+[ "$with_cross" = 1 ] && packages+=("${cross_aarch64[@]}")
 
 sudo=""
 if [ "$(id -u)" != 0 ]; then

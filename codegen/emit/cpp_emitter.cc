@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "codegen/codegen_error.h"
+#include "codegen/emit/kernel_selection.h"
+#include "codegen/emit/op_split.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -30,7 +32,13 @@ std::string dims(const Buffer& b) {
   return std::to_string(b.c) + "x" + std::to_string(b.h) + "x" + std::to_string(b.w);
 }
 
-std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights) {
+// The layer ("block1.0") or, for weightless ops, the output buffer's name.
+std::string op_label(const Graph& g, const Op& op) { return op.layer.empty() ? g.buffers[op.output].name : op.layer; }
+
+// One op's kernel call. With a split, the call covers the range [b, e) of the split dimension
+// (the variables of the parallel_for lambda around it): counts become `e - b` and each pointer
+// advances by b times its stride along that dimension.
+std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, const OpSplit& split = {}) {
   const Buffer& out = g.buffers[op.output];
   const Buffer* in = op.inputs[0] == kFrameInput ? nullptr : &g.buffers[op.inputs[0]];
   const std::string o = buf_expr(g, op.output);
@@ -40,52 +48,101 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights) 
     const auto& slot = weights.layers.at(op.layer);
     return "kWeights + " + std::to_string(bias ? slot.bias_offset : slot.weight_offset);
   };
+  // The split dimension's extent (all of it, or the range) and a pointer's advance to the range.
+  auto count = [&](long long full) { return split.split() ? std::string("e - b") : std::to_string(full); };
+  auto off = [&](long long stride) {
+    if (!split.split()) return std::string();
+    if (static_cast<long long>(split.n) * stride > 0x7fffffffLL)
+      throw CodegenError("op offset overflows int: " + op_label(g, op));
+    return stride == 1 ? std::string(" + b") : " + b * " + std::to_string(stride);
+  };
   const std::string clamp = op.relu ? "0.0f, kNoMax" : "-kNoMax, kNoMax";
+  // The kernel for this op on the target ISA (kernel_selection.h); its weights were packed for it.
+  const std::string fn = "kernels::" + select_kernel(op.kind, weights.isa).function + "(";
   switch (op.kind) {
-    case OpKind::kU8ToF32:
-      s << "kernels::u8_to_f32__generic(" << out.h << ", " << out.w << ", frame, stride_bytes, 255.0f, " << o << ");";
+    case OpKind::kU8ToF32:  // rows
+      s << fn << count(out.h) << ", " << out.w << ", frame"
+        << (split.split() ? " + b * stride_bytes" : "") << ", stride_bytes, 255.0f, " << o << off(out.w) << ");";
       break;
-    case OpKind::kResizeBilinear:
-      s << "kernels::f32_resize_bilinear__generic(" << in->c << ", " << in->h << ", " << in->w << ", " << i0
-        << ", " << out.h << ", " << out.w << ", " << o << ");";
+    case OpKind::kResizeBilinear:  // channels
+      s << fn << count(in->c) << ", " << in->h << ", " << in->w << ", " << i0
+        << off(in->h * in->w) << ", " << out.h << ", " << out.w << ", " << o << off(out.h * out.w) << ");";
       break;
-    case OpKind::kInstanceNorm:
-      s << "kernels::f32_instance_norm__generic(" << in->c << ", " << in->h * in->w << ", " << i0 << ", " << o
-        << ", 1e-5f);";
+    case OpKind::kResizeBilinearScaled: {
+      // F.interpolate(scale_factor=s) reads the source at float(1 / s) per output pixel.
+      const std::string ratio = float_literal(static_cast<float>(1.0 / op.scale_factor));
+      s << fn << in->c << ", " << in->h << ", " << in->w << ", " << i0
+        << ", " << out.h << ", " << out.w << ", " << ratio << ", " << ratio << ", " << o << ");";
+      break;
+    }
+    case OpKind::kInstanceNorm:  // channels
+      s << fn << count(in->c) << ", " << in->h * in->w << ", " << i0
+        << off(in->h * in->w) << ", " << o << off(in->h * in->w) << ", 1e-5f);";
       break;
     case OpKind::kConv3x3s1:
-    case OpKind::kConv3x3s2:
-      s << "kernels::f32_conv3x3" << (op.kind == OpKind::kConv3x3s1 ? "s1p1" : "s2p1") << "__generic(" << in->c
-        << ", " << in->h << ", " << in->w << ", " << i0 << ", " << out.c << ", " << wptr(false) << ", "
-        << wptr(true) << ", " << o << ", " << clamp << ");";
+    case OpKind::kConv3x3s2:  // output channels
+      s << fn << in->c
+        << ", " << in->h << ", " << in->w << ", " << i0 << ", " << count(out.c) << ", " << wptr(false)
+        << off(in->c * 9) << ", " << wptr(true) << off(1) << ", " << o << off(out.h * out.w) << ", " << clamp
+        << ");";
       break;
-    case OpKind::kConv1x1:
-      s << "kernels::f32_conv1x1__generic(" << in->c << ", " << in->h * in->w << ", " << i0 << ", " << out.c
-        << ", " << wptr(false) << ", " << wptr(true) << ", " << o << ", " << clamp << ");";
+    case OpKind::kConv1x1:  // output channels
+      s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << count(out.c)
+        << ", " << wptr(false) << off(in->c) << ", " << wptr(true) << off(1) << ", " << o << off(out.h * out.w)
+        << ", " << clamp << ");";
       break;
     case OpKind::kAvgPool4:
-      s << "kernels::f32_avgpool4x4s4__generic(" << in->c << ", " << in->h << ", " << in->w << ", " << i0 << ", "
-        << o << ");";
+      if (split.dim == SplitDim::kRows)  // one plane: output rows [b, e) read input rows [4b, 4e)
+        s << fn << "1, (e - b) * 4, " << in->w << ", " << i0 << off(4 * in->w)
+          << ", " << o << off(out.w) << ");";
+      else  // channels
+        s << fn << count(in->c) << ", " << in->h << ", " << in->w << ", " << i0
+          << off(in->h * in->w) << ", " << o << off(out.h * out.w) << ");";
       break;
-    case OpKind::kAdd:
-      s << "kernels::f32_add__generic(" << out.c * size_t(out.h) * out.w << "u, " << i0 << ", "
-        << buf_expr(g, op.inputs[1]) << ", " << o << ");";
+    case OpKind::kAdd:  // elements
+      s << fn << count(out.c * static_cast<long long>(out.h) * out.w)
+        << (split.split() ? "" : "u") << ", " << i0 << off(1) << ", " << buf_expr(g, op.inputs[1]) << off(1)
+        << ", " << o << off(1) << ");";
       break;
-    case OpKind::kSigmoid:
-      s << "kernels::f32_sigmoid__generic(" << out.c * size_t(out.h) * out.w << "u, " << i0 << ", " << o << ");";
+    case OpKind::kSigmoid:  // elements
+      s << fn << count(out.c * static_cast<long long>(out.h) * out.w)
+        << (split.split() ? "" : "u") << ", " << i0 << off(1) << ", " << o << off(1) << ");";
       break;
     case OpKind::kSpaceToDepth8:
-      s << "kernels::f32_space_to_depth8__generic(" << in->h << ", " << in->w << ", " << i0 << ", " << o << ");";
+      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ");";
       break;
     case OpKind::kSoftmaxHeatmap8:
-      s << "kernels::f32_softmax_heatmap8__generic(" << in->h << ", " << in->w << ", " << i0 << ", " << o << ");";
+      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ");";
       break;
     case OpKind::kL2NormChannels:
-      s << "kernels::f32_l2norm_channels__generic(" << in->c << ", " << in->h * in->w << ", " << i0 << ", " << o
+      s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << o
         << ");";
       break;
   }
   return s.str();
+}
+
+// The statement run() executes for one op: the call, or a parallel_for over its split.
+std::string emit_parallel_statement(const Graph& g, const Op& op, const PackedWeights& weights) {
+  const OpSplit split = choose_split(g, op);
+  if (!split.split()) return emit_op(g, op, weights);
+  return "pool.parallel_for(" + std::to_string(split.n) + ", " + std::to_string(split.grain) +
+         ", [&](int b, int e) {  // " + split_dim_name(split.dim) + "\n    " + emit_op(g, op, weights, split) +
+         "\n  });";
+}
+
+// "f32_conv3x3s1p1__generic" out of "kernels::f32_conv3x3s1p1__generic(...)".
+std::string kernel_name(const std::string& call) {
+  const size_t begin = call.find("kernels::");
+  const size_t end = call.find('(', begin);
+  if (begin == std::string::npos || end == std::string::npos) throw CodegenError("no kernel in: " + call);
+  return call.substr(begin + 9, end - begin - 9);
+}
+
+std::string c_string(const std::string& v) {
+  std::string s = "\"";
+  for (char c : v) s += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return s + "\"";
 }
 
 std::string arena_tensor(const Graph& g, int id) {
@@ -95,6 +152,16 @@ std::string arena_tensor(const Graph& g, int id) {
 }
 
 }  // namespace
+
+std::string emit_kernel_call(const Graph& g, const Op& op, const PackedWeights& weights) {
+  return emit_op(g, op, weights);
+}
+
+std::string emit_parallel_kernel_call(const Graph& g, const Op& op, const PackedWeights& weights) {
+  return emit_parallel_statement(g, op, weights);
+}
+
+std::string exact_float_literal(float v) { return float_literal(v); }
 
 std::string graph_symbol(const Graph& g) { return std::to_string(g.frame_w) + "x" + std::to_string(g.frame_h); }
 
@@ -117,19 +184,31 @@ std::string emit_graph_cc(const PlannedGraph& planned, const PackedWeights& weig
   s << header_comment("XFeat graph for " + sym + " frames (network " + std::to_string(g.net_w) + "x" +
                           std::to_string(g.net_h) + ").",
                       source);
-  s << "#include <limits>\n\n#include \"runtime/kernels/generic/kernels.h\"\n#include \"xfeat_model.h\"\n\n"
+  s << "#include <limits>\n\n" << kernel_includes(weights.isa)
+    << "#include \"runtime/threads/thread_pool.h\"\n#include \"xfeat_model.h\"\n\n"
     << "namespace xfeat::model {\nnamespace {\n\n"
     << "constexpr float kNoMax = std::numeric_limits<float>::infinity();\n\n"
     << "inline float* at(uint8_t* arena, size_t offset) { return reinterpret_cast<float*>(arena + offset); }\n\n"
-    << "void run_" << sym << "(const uint8_t* frame, int stride_bytes, uint8_t* arena) {\n";
+    << "// Each op runs on all of pool's threads (split as its comment says) and ends at a barrier.\n"
+    << "void run_" << sym
+    << "(const uint8_t* frame, int stride_bytes, uint8_t* arena, ThreadPool& pool, const RunHooks* hooks) {\n";
+  std::ostringstream table;  // GraphOp rows, for reports
   for (size_t i = 0; i < g.ops.size(); ++i) {
     const Op& op = g.ops[i];
     const Buffer& out = g.buffers[op.output];
-    s << "  // " << i << ": " << (op.layer.empty() ? out.name : op.layer) << " " << op_name(op.kind)
-      << (op.relu ? "+relu" : "") << " -> " << dims(out) << " @" << out.offset << "\n";
-    s << "  " << emit_op(g, op, weights) << "\n";
+    const std::string kind = std::string(op_name(op.kind)) + (op.relu ? "+relu" : "");
+    s << "  // " << i << ": " << op_label(g, op) << " " << kind << " -> " << dims(out) << " @" << out.offset << "\n";
+    s << "  " << emit_parallel_statement(g, op, weights) << "\n";
+    s << "  if (hooks) hooks->after_op(hooks->user, " << i << ");\n";
+    const OpSplit split = choose_split(g, op);
+    const int units = split.split() ? (split.n + split.grain - 1) / split.grain : 1;
+    table << "    {" << c_string(op_label(g, op)) << ", " << c_string(kind) << ", "
+          << c_string(kernel_name(emit_op(g, op, weights))) << ", " << out.c << ", " << out.h << ", " << out.w << ", "
+          << op.macs << ", " << c_string(split_dim_name(split.dim)) << ", " << units << "},\n";
   }
-  s << "}\n\n}  // namespace\n\n"
+  s << "}\n\n"
+    << "const GraphOp kOps[" << g.ops.size() << "] = {\n" << table.str() << "};\n\n"
+    << "}  // namespace\n\n"
     << "const GraphDesc& graph_" << sym << "() {\n"
     << "  static const GraphDesc graph = {\n"
     << "      \"xfeat_" << sym << "\", " << g.frame_w << ", " << g.frame_h << ", " << g.net_w << ", " << g.net_h
@@ -137,15 +216,17 @@ std::string emit_graph_cc(const PlannedGraph& planned, const PackedWeights& weig
     << "      " << arena_tensor(g, g.feats) << ", " << arena_tensor(g, g.keypoint_logits) << ", "
     << arena_tensor(g, g.reliability) << ",\n      " << arena_tensor(g, g.heatmap) << ", "
     << arena_tensor(g, g.descriptor_map) << ",\n"
-    << "      run_" << sym << ", kWeightsSource};\n"
+    << "      run_" << sym << ", kWeightsSource, " << g.ops.size() << ", kOps};\n"
     << "  return graph;\n}\n\n}  // namespace xfeat::model\n";
   return s.str();
 }
 
-std::string emit_model_header(const std::vector<PlannedGraph>& graphs, const std::string& source) {
+std::string emit_model_header(const std::vector<PlannedGraph>& graphs, const std::string& source,
+                              const std::string& extra_declarations) {
   std::ostringstream s;
   s << header_comment("The generated XFeat graphs of this build.", source);
-  s << "#pragma once\n\n#include \"runtime/graph_desc.h\"\n\nnamespace xfeat::model {\n\n"
+  s << "#pragma once\n\n#include \"runtime/dense_graph_desc.h\"\n#include \"runtime/graph_desc.h\"\n\n"
+    << "namespace xfeat::model {\n\n"
     << "extern const float kWeights[];\n"
     << "inline constexpr char kWeightsSource[] = \"";
   for (char c : source) s << (c == '"' || c == '\\' ? "\\" : "") << c;
@@ -153,7 +234,7 @@ std::string emit_model_header(const std::vector<PlannedGraph>& graphs, const std
   for (const auto& p : graphs) s << "const GraphDesc& graph_" << graph_symbol(p.graph) << "();\n";
   s << "\n// The graph for XFEAT_FRAME_SIZE, the first size given to the generator.\n"
     << "inline const GraphDesc& default_graph() { return graph_" << graph_symbol(graphs.front().graph) << "(); }\n"
-    << "\n}  // namespace xfeat::model\n";
+    << extra_declarations << "\n}  // namespace xfeat::model\n";
   return s.str();
 }
 

@@ -36,8 +36,11 @@ std::string plan_report_json(const PlannedGraph& planned, size_t weight_bytes, c
     << "  \"generator\": \"xfeat-codegen\",\n"
     << "  \"weights_source\": " << json_string(source) << ",\n"
     << "  \"frame_size\": [" << g.frame_w << ", " << g.frame_h << "],\n"
-    << "  \"network_size\": [" << g.net_w << ", " << g.net_h << "],\n"
-    << "  \"arena_bytes\": " << planned.arena_bytes << ",\n"
+    << "  \"network_size\": [" << g.net_w << ", " << g.net_h << "],\n";
+  if (g.input_scale > 0.0)  // a dense (XFeat*) graph: the frame is resized by input_scale first
+    s << "  \"input_scale\": " << g.input_scale << ",\n"
+      << "  \"scaled_size\": [" << g.scaled_w << ", " << g.scaled_h << "],\n";
+  s << "  \"arena_bytes\": " << planned.arena_bytes << ",\n"
     << "  \"peak_live_bytes\": " << peak_live_bytes(g) << ",\n"
     << "  \"sum_of_buffer_bytes\": " << sum_bytes << ",\n"
     << "  \"weight_bytes\": " << weight_bytes << ",\n"
@@ -66,10 +69,13 @@ std::string plan_report_json(const PlannedGraph& planned, size_t weight_bytes, c
 
 std::string plan_summary_line(const PlannedGraph& planned, size_t weight_bytes) {
   const Graph& g = planned.graph;
-  char line[256];
+  char scale[64] = "";
+  if (g.input_scale > 0.0)
+    std::snprintf(scale, sizeof scale, " dense x%g, scaled %dx%d", g.input_scale, g.scaled_w, g.scaled_h);
+  char line[320];
   std::snprintf(line, sizeof line,
-                "xfeat %dx%d (network %dx%d): %zu ops, %.3f GMAC, arena %zu bytes (peak live %zu), weights %zu bytes",
-                g.frame_w, g.frame_h, g.net_w, g.net_h, g.ops.size(), total_macs(g) / 1e9, planned.arena_bytes,
+                "xfeat %dx%d%s (network %dx%d): %zu ops, %.3f GMAC, arena %zu bytes (peak live %zu), weights %zu bytes",
+                g.frame_w, g.frame_h, scale, g.net_w, g.net_h, g.ops.size(), total_macs(g) / 1e9, planned.arena_bytes,
                 peak_live_bytes(g), weight_bytes);
   return line;
 }

@@ -1,5 +1,8 @@
 #include "codegen/emit/weight_packer.h"
 
+#include "codegen/codegen_error.h"
+#include "runtime/kernels/weight_layout.h"
+
 namespace xfeat::codegen {
 namespace {
 
@@ -14,15 +17,40 @@ size_t append_aligned(std::vector<float>* data, const std::vector<float>& values
 
 }  // namespace
 
-PackedWeights pack_backbone(const FoldedModel& model) {
+PackedWeights pack_backbone(const FoldedModel& model, Isa isa) {
   PackedWeights packed;
+  packed.isa = isa;
   for (const FoldedLayer& layer : model.backbone) {
+    // The layout of the kernel this layer's op runs on `isa`.
+    const kernels::WeightLayout layout = select_kernel(conv_op_kind(layer.spec), isa).layout;
+    const int taps = layer.spec.kernel * layer.spec.kernel;
+    std::vector<float> weight(kernels::packed_weight_floats(layout, layer.spec.out_c, layer.spec.in_c, taps));
+    std::vector<float> bias(kernels::packed_bias_floats(layout, layer.spec.out_c));
+    if (layer.weight.size() != static_cast<size_t>(layer.spec.out_c) * layer.spec.in_c * taps ||
+        layer.bias.size() != static_cast<size_t>(layer.spec.out_c))
+      throw CodegenError("layer " + layer.spec.name + ": folded tensor sizes do not match its shape");
+    kernels::pack_conv_weights(layout, layer.spec.out_c, layer.spec.in_c, taps, layer.weight.data(),
+                               layer.bias.data(), weight.data(), bias.data());
     PackedWeights::Slot slot;
-    slot.weight_offset = append_aligned(&packed.data, layer.weight);
-    slot.bias_offset = append_aligned(&packed.data, layer.bias);
+    slot.weight_offset = append_aligned(&packed.data, weight);
+    slot.bias_offset = append_aligned(&packed.data, bias);
     packed.layers[layer.spec.name] = slot;
   }
   return packed;
+}
+
+void pack_fine_matcher(const FoldedModel& model, PackedWeights* packed) {
+  for (const FoldedLayer& layer : model.fine_matcher) {
+    const int out_dim = layer.spec.out_c, in_dim = layer.spec.in_c;
+    std::vector<float> transposed(layer.weight.size());
+    for (int o = 0; o < out_dim; ++o)
+      for (int i = 0; i < in_dim; ++i)
+        transposed[static_cast<size_t>(i) * out_dim + o] = layer.weight[static_cast<size_t>(o) * in_dim + i];
+    PackedWeights::Slot slot;
+    slot.weight_offset = append_aligned(&packed->data, transposed);
+    slot.bias_offset = append_aligned(&packed->data, layer.bias);
+    packed->layers[layer.spec.name] = slot;
+  }
 }
 
 }  // namespace xfeat::codegen

@@ -1,5 +1,7 @@
 // Lays the folded weights out as one constant array, in the layout each kernel reads (for the
-// generic kernels: OIHW weights, then the bias), every tensor starting 64-byte aligned.
+// generic kernels: OIHW weights, then the bias; for the NEON convolutions: output channels blocked
+// by 8, runtime/kernels/weight_layout.h, as codegen/emit/kernel_selection.h picks per layer), every
+// tensor starting 64-byte aligned.
 #pragma once
 
 #include <cstddef>
@@ -7,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "codegen/emit/kernel_selection.h"
 #include "codegen/model/folded_model.h"
 
 namespace xfeat::codegen {
@@ -17,9 +20,14 @@ struct PackedWeights {
     size_t weight_offset, bias_offset;  // in floats
   };
   std::map<std::string, Slot> layers;  // by layer name
+  Isa isa = Isa::kGeneric;             // the kernels the layouts are for (select_kernel)
   size_t bytes() const { return data.size() * sizeof(float); }
 };
 
-PackedWeights pack_backbone(const FoldedModel& model);
+PackedWeights pack_backbone(const FoldedModel& model, Isa isa = Isa::kGeneric);
+
+// Appends the fine_matcher's Linear layers (none if the model has no fine_matcher) in the linear
+// kernel's layout: weights transposed to [in][out], then the bias.
+void pack_fine_matcher(const FoldedModel& model, PackedWeights* packed);
 
 }  // namespace xfeat::codegen

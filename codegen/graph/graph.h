@@ -11,7 +11,8 @@ namespace xfeat::codegen {
 
 enum class OpKind {
   kU8ToF32,          // frame (uint8, outside the arena) / 255
-  kResizeBilinear,   // align_corners=False
+  kResizeBilinear,   // align_corners=False, to the output buffer's size
+  kResizeBilinearScaled,  // align_corners=False, F.interpolate(scale_factor=Op::scale_factor)
   kInstanceNorm,
   kConv3x3s1,
   kConv3x3s2,
@@ -45,11 +46,16 @@ struct Op {
   int output = 0;
   bool relu = false;
   int64_t macs = 0;
+  double scale_factor = 0.0;  // kResizeBilinearScaled: the source reads at ratio float(1 / scale_factor)
 };
 
 struct Graph {
   int frame_w = 0, frame_h = 0;  // the uint8 frame the graph is called with
   int net_w = 0, net_h = 0;      // the network's input after the /32 resize
+  // Dense (XFeat*) graphs resize the frame by input_scale to scaled_w x scaled_h first; sparse
+  // graphs have input_scale 0 and take the frame to the /32 resize directly.
+  double input_scale = 0.0;
+  int scaled_w = 0, scaled_h = 0;
   std::vector<Buffer> buffers;
   std::vector<Op> ops;
   // Buffers the runtime reads after the graph has run.

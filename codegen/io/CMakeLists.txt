@@ -21,11 +21,9 @@ add_library(xfeat_codegen_io STATIC
   pickle_reader.cc
   pickle_value.cc
   torch_storage_type.cc
-  xfeat_layer_table.cc
-  zip_archive.cc
-  ${PROJECT_SOURCE_DIR}/codegen/model/tensor_map.cc)
+  zip_archive.cc)
 target_include_directories(xfeat_codegen_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(xfeat_codegen_io PUBLIC onnx_proto PRIVATE PkgConfig::LIBZIP)
+target_link_libraries(xfeat_codegen_io PUBLIC xfeat_codegen_model onnx_proto PRIVATE PkgConfig::LIBZIP)
 
 if(XFEAT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

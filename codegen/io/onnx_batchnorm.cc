@@ -4,7 +4,7 @@
 
 #include "codegen/codegen_error.h"
 #include "codegen/io/onnx_tensor.h"
-#include "codegen/io/xfeat_layer_table.h"
+#include "codegen/model/xfeat_architecture.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -15,6 +15,7 @@ constexpr int kBiasInput = 2;
 constexpr int kMeanInput = 3;
 constexpr int kVarInput = 4;
 constexpr float kOnnxDefaultEpsilon = 1e-5f;
+constexpr float kXFeatEpsilon = static_cast<float>(kBatchNormEps);
 
 }  // namespace
 
@@ -37,7 +38,7 @@ BatchNormStatistics read_affine_free_batchnorm(const OnnxGraphView& view,
     throw CodegenError(where + " is in training mode; export the model in eval mode");
   }
   const float epsilon = float_attribute(node, "epsilon", kOnnxDefaultEpsilon);
-  if (std::fabs(epsilon - kXFeatBatchNormEpsilon) > kXFeatBatchNormEpsilon * 1e-3f) {
+  if (std::fabs(epsilon - kXFeatEpsilon) > kXFeatEpsilon * 1e-3f) {
     throw CodegenError(where + " has epsilon " + std::to_string(epsilon) +
                        ", XFeat's BatchNorm uses 1e-5");
   }

@@ -5,7 +5,7 @@
 #include "codegen/io/onnx_batchnorm.h"
 #include "codegen/io/onnx_export_names.h"
 #include "codegen/io/onnx_tensor.h"
-#include "codegen/io/xfeat_layer_table.h"
+#include "codegen/model/xfeat_architecture.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -25,13 +25,13 @@ std::string per_axis(const std::vector<int64_t>& values) {
   return s;
 }
 
-std::string expected_signature(const ConvLayerSpec& spec) {
-  return shape_string(spec.weight_shape()) + " s" + std::to_string(spec.stride);
+std::string expected_signature(const LayerSpec& spec) {
+  return shape_string(weight_shape(spec)) + " s" + std::to_string(spec.stride);
 }
 
 std::vector<std::string> conv_layer_names() {
   std::vector<std::string> names;
-  for (const ConvLayerSpec& spec : xfeat_conv_layers()) names.push_back(spec.name);
+  for (const LayerSpec& spec : backbone_layers()) names.push_back(spec.name);
   return names;
 }
 
@@ -79,18 +79,18 @@ LayerCandidate describe_conv(const OnnxGraphView& view, const onnx::NodeProto& n
 }
 
 Tensor read_channel_vector(const OnnxGraphView& view, const onnx::NodeProto& node, int input,
-                           const ConvLayerSpec& spec, const char* role) {
+                           const LayerSpec& spec, const char* role) {
   const std::string what = view.label() + ": " + role + " '" + node.input(input) + "' of " +
                            view.describe(node) + " (" + spec.name + ")";
   Tensor tensor = tensor_from_onnx(constant_input(view, node, input, role), what);
-  if (tensor.shape != std::vector<int64_t>{spec.out_channels}) {
+  if (tensor.shape != std::vector<int64_t>{spec.out_c}) {
     throw CodegenError(what + " has shape " + shape_string(tensor.shape) + ", expected [" +
-                       std::to_string(spec.out_channels) + "]");
+                       std::to_string(spec.out_c) + "]");
   }
   return tensor;
 }
 
-void read_conv(const OnnxGraphView& view, const onnx::NodeProto& node, const ConvLayerSpec& spec,
+void read_conv(const OnnxGraphView& view, const onnx::NodeProto& node, const LayerSpec& spec,
                TensorMap& out) {
   const std::string& layer = spec.name;
   Tensor weight = tensor_from_onnx(constant_input(view, node, kWeightInput, "weight"),
@@ -100,7 +100,7 @@ void read_conv(const OnnxGraphView& view, const onnx::NodeProto& node, const Con
   const onnx::NodeProto* batchnorm =
       node.output_size() > 0 ? batchnorm_consuming(view, node.output(0)) : nullptr;
 
-  if (!spec.basic_layer) {
+  if (!has_batchnorm(spec)) {
     if (batchnorm) {
       throw CodegenError(view.label() + ": " + view.describe(node) + " (" + layer +
                          ") is followed by " + view.describe(*batchnorm) + ", but XFeat's " +
@@ -116,17 +116,17 @@ void read_conv(const OnnxGraphView& view, const onnx::NodeProto& node, const Con
   }
   if (batchnorm) {
     BatchNormStatistics stats =
-        read_affine_free_batchnorm(view, *batchnorm, layer + ".layer.1", spec.out_channels);
-    out[layer + ".layer.1.running_mean"] = std::move(stats.running_mean);
-    out[layer + ".layer.1.running_var"] = std::move(stats.running_var);
+        read_affine_free_batchnorm(view, *batchnorm, spec.bn_name, spec.out_c);
+    out[spec.bn_name + ".running_mean"] = std::move(stats.running_mean);
+    out[spec.bn_name + ".running_var"] = std::move(stats.running_var);
   } else if (!has_bias) {
     throw CodegenError(view.label() + ": " + view.describe(node) + " (" + layer +
                        ") has neither a bias (BatchNorm folded) nor a BatchNormalization after "
                        "it (BatchNorm kept)");
   }
-  if (has_bias)
-    out[layer + ".layer.0.bias"] = read_channel_vector(view, node, kBiasInput, spec, "bias");
-  out[layer + ".layer.0.weight"] = std::move(weight);
+  const std::string module = weight_module(spec);
+  if (has_bias) out[module + ".bias"] = read_channel_vector(view, node, kBiasInput, spec, "bias");
+  out[module + ".weight"] = std::move(weight);
 }
 
 }  // namespace
@@ -138,10 +138,10 @@ void read_onnx_conv_layers(const OnnxGraphView& view, TensorMap& out) {
   }
   if (convs.empty()) return;  // e.g. a fine-matcher-only export
 
-  const std::vector<ConvLayerSpec>& specs = xfeat_conv_layers();
+  const std::vector<LayerSpec>& specs = backbone_layers();
   const std::vector<std::string> layer_names = conv_layer_names();
   std::vector<ExpectedLayer> expected;
-  for (const ConvLayerSpec& spec : specs) expected.push_back({spec.name, expected_signature(spec)});
+  for (const LayerSpec& spec : specs) expected.push_back({spec.name, expected_signature(spec)});
   std::vector<LayerCandidate> candidates;
   for (const onnx::NodeProto* node : convs) {
     candidates.push_back(describe_conv(view, *node, layer_names));

@@ -7,7 +7,7 @@
 #include "codegen/io/onnx_batchnorm.h"
 #include "codegen/io/onnx_export_names.h"
 #include "codegen/io/onnx_tensor.h"
-#include "codegen/io/xfeat_layer_table.h"
+#include "codegen/model/xfeat_architecture.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -100,28 +100,28 @@ Tensor out_in_weight(const OnnxGraphView& view, const LinearNode& linear, const 
   return transposed;
 }
 
-void read_linear(const OnnxGraphView& view, const LinearNode& linear, const LinearLayerSpec& spec,
+void read_linear(const OnnxGraphView& view, const LinearNode& linear, const LayerSpec& spec,
                  TensorMap& out) {
   const std::string where =
       view.label() + ": " + view.describe(*linear.node) + " (" + spec.name + ")";
   if (!linear.bias) throw CodegenError(where + " has no bias; XFeat's Linear layers have one");
   Tensor bias = tensor_from_onnx(*linear.bias, where + " bias '" + linear.bias_name + "'");
-  if (static_cast<int64_t>(bias.data.size()) != spec.out_features) {
+  if (static_cast<int64_t>(bias.data.size()) != spec.out_c) {
     throw CodegenError(where + " bias has shape " + shape_string(bias.shape) + ", expected [" +
-                       std::to_string(spec.out_features) + "]");
+                       std::to_string(spec.out_c) + "]");
   }
-  bias.shape = {spec.out_features};
+  bias.shape = {spec.out_c};
 
   const onnx::NodeProto* batchnorm = batchnorm_consuming(view, linear.output);
-  if (!spec.batchnorm.empty()) {
+  if (has_batchnorm(spec)) {
     if (!batchnorm) {
-      throw CodegenError(where + " is not followed by BatchNormalization " + spec.batchnorm +
+      throw CodegenError(where + " is not followed by BatchNormalization " + spec.bn_name +
                          " (exports with BatchNorm folded into the Linear are not supported)");
     }
     BatchNormStatistics stats =
-        read_affine_free_batchnorm(view, *batchnorm, spec.batchnorm, spec.out_features);
-    out[spec.batchnorm + ".running_mean"] = std::move(stats.running_mean);
-    out[spec.batchnorm + ".running_var"] = std::move(stats.running_var);
+        read_affine_free_batchnorm(view, *batchnorm, spec.bn_name, spec.out_c);
+    out[spec.bn_name + ".running_mean"] = std::move(stats.running_mean);
+    out[spec.bn_name + ".running_var"] = std::move(stats.running_var);
   } else if (batchnorm) {
     throw CodegenError(where + " is followed by " + view.describe(*batchnorm) + ", but XFeat's " +
                        spec.name + " has no BatchNorm after it");
@@ -137,12 +137,12 @@ void read_onnx_fine_matcher(const OnnxGraphView& view, TensorMap& out) {
   const std::vector<LinearNode> linears = find_linear_nodes(view);
   if (linears.empty()) return;  // e.g. a backbone-only export
 
-  const std::vector<LinearLayerSpec>& specs = xfeat_fine_matcher_layers();
+  const std::vector<LayerSpec>& specs = fine_matcher_layers();
   std::vector<std::string> layer_names;
   std::vector<ExpectedLayer> expected;
-  for (const LinearLayerSpec& spec : specs) {
+  for (const LayerSpec& spec : specs) {
     layer_names.push_back(spec.name);
-    expected.push_back({spec.name, shape_string({spec.out_features, spec.in_features})});
+    expected.push_back({spec.name, shape_string(weight_shape(spec))});
   }
   std::vector<LayerCandidate> candidates;
   for (const LinearNode& linear : linears) {

@@ -65,7 +65,7 @@ FoldedLayer take_layer(TensorTaker& taker, const LayerSpec& spec) {
     case LayerKind::kConvBnRelu:
     case LayerKind::kLinearBnRelu: {
       // Checkpoints name the conv "P.layer.0" and the BN "P.layer.1"; linears are "P" and "Q".
-      const std::string w = spec.kind == LayerKind::kConvBnRelu ? spec.name + ".layer.0" : spec.name;
+      const std::string w = weight_module(spec);
       layer.weight = taker.take(w + ".weight", weight_shape(spec));
       if (taker.has(w + ".bias")) layer.bias = taker.take(w + ".bias", out_shape);
       const bool has_bn = taker.has(spec.bn_name + ".running_mean") || taker.has(spec.bn_name + ".running_var");

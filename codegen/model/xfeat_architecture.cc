@@ -48,4 +48,8 @@ std::vector<int64_t> weight_shape(const LayerSpec& layer) {
   return {layer.out_c, layer.in_c, layer.kernel, layer.kernel};
 }
 
+std::string weight_module(const LayerSpec& layer) {
+  return layer.kind == LayerKind::kConvBnRelu ? layer.name + ".layer.0" : layer.name;
+}
+
 }  // namespace xfeat::codegen

@@ -2,6 +2,7 @@
 // stored in the official checkpoint (see ../shared/tools/xfeat_reference.py for the forward pass).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,5 +32,13 @@ const std::vector<LayerSpec>& backbone_layers();
 const std::vector<LayerSpec>& fine_matcher_layers();
 
 std::vector<int64_t> weight_shape(const LayerSpec& layer);  // OIHW for convs, [out,in] for linears
+
+// True for the *BnRelu kinds: an affine-free BatchNorm (bn_name) follows the layer.
+inline bool has_batchnorm(const LayerSpec& layer) {
+  return layer.kind == LayerKind::kConvBnRelu || layer.kind == LayerKind::kLinearBnRelu;
+}
+// The checkpoint module holding the layer's weight and bias: "block1.0.layer.0" for a BasicLayer
+// conv, the layer itself otherwise ("skip1.1", "fine_matcher.0").
+std::string weight_module(const LayerSpec& layer);
 
 }  // namespace xfeat::codegen

@@ -1,6 +1,8 @@
 // libcamera_source.h with libcamera (built when CMake finds libcamera; see CMakeLists.txt).
 #include "platform/capture/libcamera_source.h"
 
+#include <cstdlib>
+
 #include <sys/mman.h>
 
 #include <libcamera/libcamera.h>
@@ -20,6 +22,11 @@
 
 namespace xfeat::capture {
 namespace {
+
+// libcamera logs INFO and WARN lines to stderr by default, which would interleave with our own
+// output; keep its errors only, unless the user chose a level (LIBCAMERA_LOG_LEVELS).
+void quiet_libcamera_logs() { ::setenv("LIBCAMERA_LOG_LEVELS", "*:ERROR", /*overwrite=*/0); }
+
 
 // libcamera formats whose first plane is luma, in order of preference, and how to read them.
 struct LumaFormat {
@@ -135,6 +142,7 @@ class LibcameraSource final : public FrameSource {
   };
 
   Status start_camera() {
+    quiet_libcamera_logs();
     manager_ = std::make_unique<libcamera::CameraManager>();
     if (manager_->start() != 0) {
       manager_.reset();
@@ -283,6 +291,7 @@ Status open_libcamera_source(int index, int frame_w, int frame_h, FitMode fit, i
 }
 
 std::string list_libcamera_cameras() {
+  quiet_libcamera_logs();
   libcamera::CameraManager manager;
   if (manager.start() != 0) return "libcamera: camera manager failed to start\n";
   std::string text;

@@ -1,9 +1,12 @@
 #include "platform/io/npy.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <memory>
+
+#include "platform/io/atomic_write.h"
 
 namespace xfeat::io {
 namespace {
@@ -50,28 +53,13 @@ Status write_impl(const std::string& path, const T* data, const std::vector<int6
   dict.append((64 - total % 64) % 64, ' ');  // header padded so data starts 64-byte aligned
   dict += '\n';
 
-  const std::string tmp = path + ".part";
-  {
-    File f(std::fopen(tmp.c_str(), "wb"));
-    if (!f) return Status::error("cannot write %s: %s", tmp.c_str(), std::strerror(errno));
-    const unsigned char head[10] = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0,
-                                    static_cast<unsigned char>(dict.size() & 0xff),
-                                    static_cast<unsigned char>(dict.size() >> 8)};
-    bool ok = std::fwrite(head, 1, sizeof head, f.get()) == sizeof head &&
-              std::fwrite(dict.data(), 1, dict.size(), f.get()) == dict.size() &&
-              std::fwrite(data, sizeof(T), static_cast<size_t>(n), f.get()) == static_cast<size_t>(n);
-    ok = (std::fflush(f.get()) == 0) && ok;
-    if (!ok) {
-      f.reset();
-      std::remove(tmp.c_str());
-      return Status::error("cannot write %s: %s", path.c_str(), std::strerror(errno));
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return Status::error("cannot rename %s to %s: %s", tmp.c_str(), path.c_str(), std::strerror(errno));
-  }
-  return Status::ok();
+  const unsigned char head[10] = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0,
+                                  static_cast<unsigned char>(dict.size() & 0xff),
+                                  static_cast<unsigned char>(dict.size() >> 8)};
+  std::string bytes(reinterpret_cast<const char*>(head), sizeof head);
+  bytes += dict;
+  bytes.append(reinterpret_cast<const char*>(data), sizeof(T) * static_cast<size_t>(n));
+  return write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 }  // namespace

@@ -8,10 +8,26 @@ add_library(xfeat_kernels STATIC
   generic/f32_conv3x3s2p1.cc
   generic/f32_instance_norm.cc
   generic/f32_l2norm_channels.cc
+  generic/f32_linear.cc
   generic/f32_resize_bilinear.cc
+  generic/f32_resize_bilinear_scaled.cc
   generic/f32_sigmoid.cc
   generic/f32_softmax_heatmap8.cc
   generic/f32_space_to_depth8.cc
   generic/u8_to_f32.cc
 )
 target_include_directories(xfeat_kernels PUBLIC ${PROJECT_SOURCE_DIR})
+
+# NEON variants (arm/, one kernel per file, runtime/kernels/arm/kernels_neon.h), compiled only for
+# aarch64 targets; the generated graph calls them when XFEAT_ISA is neon (cmake/GeneratedModel.cmake).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  set(_xfeat_neon_kernels
+    arm/f32_conv1x1__neon_8x8.cc
+    arm/f32_conv3x3s1p1__neon_8x8.cc
+    arm/f32_conv3x3s2p1__neon_8x8.cc
+    arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc)
+  target_sources(xfeat_kernels PRIVATE ${_xfeat_neon_kernels})
+  # GCC 12's pre-allocation scheduler hoists the tile loops' loads until 28 live q registers no
+  # longer fit and the allocator adds moves to the hot loop (67 instructions per 48 fmla, not 61).
+  set_source_files_properties(${_xfeat_neon_kernels} PROPERTIES COMPILE_OPTIONS "-fno-schedule-insns")
+endif()

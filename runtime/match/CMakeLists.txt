@@ -5,3 +5,8 @@ add_library(xfeat_match STATIC
   mnn_matcher.cc)
 target_include_directories(xfeat_match PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(xfeat_match PUBLIC XFEAT_TOP_K=${XFEAT_TOP_K})
+# aarch64: the NEON tile (arm/), which mnn_matcher.cc then calls instead of the generic one.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  target_sources(xfeat_match PRIVATE arm/f32_similarity_tile__neon_4x16.cc)
+  target_compile_definitions(xfeat_match PRIVATE XFEAT_MATCH_NEON=1)
+endif()

@@ -5,6 +5,9 @@
 #include <limits>
 
 #include "runtime/match/f32_similarity_tile.h"
+#if XFEAT_MATCH_NEON
+#include "runtime/match/arm/f32_similarity_tile_neon.h"
+#endif
 
 namespace xfeat {
 namespace {
@@ -13,6 +16,14 @@ namespace {
 // so a tile's working set stays in a Cortex-A53/A7 L1/L2.
 constexpr int kRowTile = 64;
 constexpr int kColTile = 64;
+
+// The tile kernel, fixed at compile time: NEON in aarch64 builds (runtime/match/CMakeLists.txt),
+// the generic specification elsewhere.
+#if XFEAT_MATCH_NEON
+constexpr auto kSimilarityTile = f32_similarity_tile__neon_4x16;
+#else
+constexpr auto kSimilarityTile = f32_similarity_tile__generic;
+#endif
 
 }  // namespace
 
@@ -79,8 +90,8 @@ Status MnnMatcher::match(const float* d0, int n0, const float* d1, int n1, Match
     const int rows = std::min(kRowTile, n0 - row0);
     for (int col0 = 0; col0 < n1; col0 += kColTile) {
       const int cols = std::min(kColTile, n1 - col0);
-      f32_similarity_tile__generic(d0 + static_cast<size_t>(row0) * kDescriptorDim, rows, d1_t_.data() + col0,
-                                   capacity_, cols, tile_.data(), kColTile);
+      kSimilarityTile(d0 + static_cast<size_t>(row0) * kDescriptorDim, rows, d1_t_.data() + col0, capacity_, cols,
+                      tile_.data(), kColTile);
       reduce_tile(row0, rows, col0, cols);
     }
   }

@@ -1,8 +1,9 @@
 // Geometric verification of matches by RANSAC: a homography (planar scene or pure rotation) or a
 // fundamental matrix (general 3-D scene), chosen by GeometryModel. Deterministic (seeded
 // SplitMix64 sampling), a fixed iteration budget with the usual confidence-based early stop, a
-// threshold in pixels, and least-squares refits of each new best model on its inliers (LO-RANSAC). Scratch is
-// allocated by the constructor; estimate() never allocates (fixed-size Eigen only).
+// threshold in pixels, and least-squares refits of each new best model on its inliers
+// (LO-RANSAC). Scratch is allocated by the constructor; estimate() never allocates (fixed-size
+// Eigen only).
 //
 //   GeometricVerifier verifier(4096);
 //   RansacResult result;

@@ -1,13 +1,11 @@
 // Steady-state capture must not touch the heap: this binary replaces the global allocation
-// functions with counting versions (as tests/runtime/test_no_allocation.cc does) and counts over
+// functions with counting versions (tests/support/allocation_counter.h) and counts over
 // 50 frames of (1) a V4L2 source on the fake kernel, (2) the same through a CaptureThread with
 // acquire/release, (3) a raw YUYV file. Expected: 0.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
+#include <cstdint>
 #include <memory>
-#include <new>
 #include <string>
 #include <vector>
 
@@ -17,58 +15,12 @@
 #include "tests/capture/fake_v4l2_device.h"
 #include "tests/capture/temp_dir.h"
 #include "tests/capture/test_frames.h"
-
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void* __libc_memalign(size_t, size_t);
-extern "C" void __libc_free(void*);
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-extern "C" void* malloc(size_t n) {
-  count();
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t n, size_t m) {
-  count();
-  return __libc_calloc(n, m);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  count();
-  return __libc_realloc(p, n);
-}
-extern "C" void free(void* p) { __libc_free(p); }
-
-void* operator new(size_t n) {
-  count();
-  if (void* p = __libc_malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](size_t n) { return operator new(n); }
-void* operator new(size_t n, std::align_val_t a) {
-  count();
-  if (void* p = __libc_memalign(static_cast<size_t>(a), n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, size_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete(void* p, size_t, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, size_t, std::align_val_t) noexcept { __libc_free(p); }
+#include "tests/support/allocation_counter.h"
 
 namespace xfeat::capture {
 namespace {
+
+using xfeat::testing::AllocationCounter;
 
 constexpr int kFrames = 50;
 constexpr int kWarmupFrames = 3;
@@ -88,13 +40,7 @@ V4l2SourceConfig camera_config() {
 }
 
 TEST(CaptureNoAllocation, CounterWorks) {
-  g_allocations = 0;
-  g_counting = true;
-  void* probe = std::malloc(16);
-  delete new int(1);
-  g_counting = false;
-  std::free(probe);
-  ASSERT_EQ(g_allocations.load(), 2) << "allocation counting does not work in this binary";
+  ASSERT_EQ(AllocationCounter::probe(), 2) << "allocation counting does not work in this binary";
 }
 
 TEST(CaptureNoAllocation, V4l2SourceNext) {
@@ -104,13 +50,12 @@ TEST(CaptureNoAllocation, V4l2SourceNext) {
   ASSERT_TRUE(source.start());
   CapturedFrame frame;
   for (int i = 0; i < kWarmupFrames; ++i) ASSERT_TRUE(source.next(&frame, 100));
-  g_allocations = 0;
-  g_counting = true;
+  AllocationCounter::start();
   bool ok = true;
   for (int i = 0; i < kFrames; ++i) ok = ok && source.next(&frame, 100).is_ok();
-  g_counting = false;
+  AllocationCounter::stop();
   ASSERT_TRUE(ok);
-  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations over " << kFrames << " V4L2 frames";
+  EXPECT_EQ(AllocationCounter::count(), 0) << "heap allocations over " << kFrames << " V4L2 frames";
 }
 
 TEST(CaptureNoAllocation, CaptureThreadAcquireRelease) {
@@ -125,17 +70,16 @@ TEST(CaptureNoAllocation, CaptureThreadAcquireRelease) {
     capture.release(frame);
   }
   // Counts both threads: the capture thread keeps converting while the consumer acquires.
-  g_allocations = 0;
-  g_counting = true;
+  AllocationCounter::start();
   bool ok = true;
   for (int i = 0; i < kFrames && ok; ++i) {
     ok = capture.acquire(&frame, 1000).is_ok() && !frame.end_of_stream;
     if (ok) capture.release(frame);
   }
-  g_counting = false;
+  AllocationCounter::stop();
   capture.stop();
   ASSERT_TRUE(ok);
-  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations over " << kFrames << " captured frames";
+  EXPECT_EQ(AllocationCounter::count(), 0) << "heap allocations over " << kFrames << " captured frames";
 }
 
 TEST(CaptureNoAllocation, RawStreamNext) {
@@ -153,13 +97,12 @@ TEST(CaptureNoAllocation, RawStreamNext) {
   ASSERT_TRUE(source->start());
   CapturedFrame frame;
   for (int i = 0; i < kWarmupFrames; ++i) ASSERT_TRUE(source->next(&frame, 100));
-  g_allocations = 0;
-  g_counting = true;
+  AllocationCounter::start();
   bool ok = true;
   for (int i = 0; i < kFrames; ++i) ok = ok && source->next(&frame, 100).is_ok() && !frame.end_of_stream;
-  g_counting = false;
+  AllocationCounter::stop();
   ASSERT_TRUE(ok);
-  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations over " << kFrames << " raw frames";
+  EXPECT_EQ(AllocationCounter::count(), 0) << "heap allocations over " << kFrames << " raw frames";
 }
 
 }  // namespace

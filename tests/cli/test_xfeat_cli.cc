@@ -1,4 +1,5 @@
-// The `xfeat` program as a user runs it: help, a golden image, and every bad input path.
+// The `xfeat` program as a user runs it: help, `devices`, a golden image, and every bad input
+// path of `extract` (match and track have their own files).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,11 +18,22 @@ using ::xfeat::testing::run_command;
 const std::string kXfeat = XFEAT_CLI_PATH;
 
 TEST(XfeatCli, HelpOnEveryCommand) {
-  for (const char* cmd : {"--help", "extract --help", "bench --help"}) {
+  for (const char* cmd : {"--help", "extract --help", "bench --help", "match --help", "track --help", "devices --help"}) {
     const auto r = run_command(kXfeat + " " + cmd);
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("usage: xfeat"), std::string::npos) << cmd << ": " << r.out;
   }
+}
+
+TEST(XfeatCli, DevicesListsCamerasOrSaysThereAreNone) {
+  const auto r = run_command(kXfeat + " devices");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const bool none = r.out.find("no V4L2 capture devices found") != std::string::npos;
+  const bool some = r.out.find("/dev/video") != std::string::npos;
+  EXPECT_TRUE(none != some) << "either devices or the 'none found' message: " << r.out;
+  const auto extra = run_command(kXfeat + " devices extra");
+  EXPECT_EQ(extra.exit_code, 1);
+  EXPECT_NE(extra.err.find("xfeat devices: error:"), std::string::npos) << extra.err;
 }
 
 TEST(XfeatCli, UnknownCommandAndOptionAreErrors) {

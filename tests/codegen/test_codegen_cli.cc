@@ -79,7 +79,18 @@ TEST(CodegenCli, GeneratesFromTheOfficialCheckpoint) {
   for (const char* f : {"xfeat_model.h", "xfeat_weights.cc", "xfeat_graph_480x360.cc", "xfeat_graph_640x480.cc",
                         "plan.json", "plan_640x480.json"})
     EXPECT_TRUE(::xfeat::testing::path_exists(out + "/" + f)) << f;
-  EXPECT_EQ(count_entries(out), 6);
+  // XFeat*: per size two dense graphs (scales 0.6, 1.3) with their plans, and one fine_matcher.
+  for (const char* f : {"xfeat_dense_graph_480x360_s0_6.cc", "xfeat_dense_graph_480x360_s1_3.cc",
+                        "xfeat_dense_graph_640x480_s0_6.cc", "xfeat_dense_graph_640x480_s1_3.cc",
+                        "plan_dense_480x360_s0_6.json", "plan_dense_480x360_s1_3.json",
+                        "plan_dense_640x480_s0_6.json", "plan_dense_640x480_s1_3.json", "xfeat_fine_matcher.cc"})
+    EXPECT_TRUE(::xfeat::testing::path_exists(out + "/" + f)) << f;
+  EXPECT_EQ(count_entries(out), 15);
+  const std::string dense_plan = slurp(out + "/plan_dense_480x360_s1_3.json");
+  for (const char* key : {"\"input_scale\": 1.3", "\"scaled_size\": [624, 468]", "\"network_size\": [608, 448]"})
+    EXPECT_NE(dense_plan.find(key), std::string::npos) << key;
+  EXPECT_EQ(dense_plan.find("keypoint_head"), std::string::npos) << "dense graphs compute no keypoint head";
+  EXPECT_NE(slurp(out + "/xfeat_fine_matcher.cc").find("true, 128, 64, 512, 5"), std::string::npos);
   const std::string plan = slurp(out + "/plan.json");
   for (const char* key : {"\"frame_size\": [480, 360]", "\"arena_bytes\"", "\"weight_bytes\"", "\"layers\"",
                           "\"macs\"", "\"offset\""})
@@ -91,7 +102,9 @@ TEST(CodegenCli, GeneratesFromTheFoldedOnnxExport) {
   const std::string out = make_temp_dir("codegen_onnx");
   const auto r = run_command(kCodegen + " --weights " + onnx + " --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(count_entries(out), 4);
+  EXPECT_EQ(count_entries(out), 9);  // 4 sparse + 2 dense graphs, their plans, the fine_matcher
+  // The backbone export has no fine_matcher: XFeat* is marked unavailable, not an error.
+  EXPECT_NE(slurp(out + "/xfeat_fine_matcher.cc").find("{false,"), std::string::npos);
 }
 
 TEST(CodegenCli, MissingEmptyAndForeignFiles) {

@@ -10,7 +10,7 @@
 #include "codegen/io/checkpoint_reader.h"
 #include "codegen/io/file_bytes.h"
 #include "codegen/io/onnx_reader.h"
-#include "codegen/io/xfeat_layer_table.h"
+#include "codegen/model/xfeat_architecture.h"
 #include "onnx/onnx_pb.h"
 #include "tests/fuzz/seeds/onnx_model_builder.h"
 #include "tests/support/shared_data.h"
@@ -45,8 +45,8 @@ std::string error_of(const onnx::ModelProto& model) {
 // Checkpoint names of the 27 convs once BatchNorm is folded into them.
 std::vector<std::string> folded_backbone_names() {
   std::vector<std::string> names;
-  for (const ConvLayerSpec& spec : xfeat_conv_layers()) {
-    const std::string prefix = spec.basic_layer ? spec.name + ".layer.0" : spec.name;
+  for (const LayerSpec& spec : backbone_layers()) {
+    const std::string prefix = weight_module(spec);
     names.push_back(prefix + ".bias");
     names.push_back(prefix + ".weight");
   }
@@ -122,10 +122,10 @@ TEST(OnnxReader, FoldedBackboneExport) {
   XFEAT_REQUIRE_SHARED(path, "weights/xfeat_backbone.onnx");
   const TensorMap tensors = read_onnx_file(path);
   EXPECT_EQ(names_of(tensors), folded_backbone_names());
-  for (const ConvLayerSpec& spec : xfeat_conv_layers()) {
-    const std::string prefix = spec.basic_layer ? spec.name + ".layer.0" : spec.name;
-    EXPECT_EQ(tensors.at(prefix + ".weight").shape, spec.weight_shape()) << spec.name;
-    EXPECT_EQ(tensors.at(prefix + ".bias").shape, (std::vector<int64_t>{spec.out_channels}));
+  for (const LayerSpec& spec : backbone_layers()) {
+    const std::string prefix = weight_module(spec);
+    EXPECT_EQ(tensors.at(prefix + ".weight").shape, weight_shape(spec)) << spec.name;
+    EXPECT_EQ(tensors.at(prefix + ".bias").shape, (std::vector<int64_t>{spec.out_c}));
   }
 }
 
@@ -143,7 +143,7 @@ TEST(OnnxReader, FoldedWeightsAgreeWithTheCheckpoint) {
     b_expected.shape = mean.shape;
     const size_t per_channel = w_pt.data.size() / mean.data.size();
     for (size_t o = 0; o < mean.data.size(); ++o) {
-      const float scale = 1.0f / std::sqrt(var.data[o] + kXFeatBatchNormEpsilon);
+      const float scale = 1.0f / std::sqrt(var.data[o] + static_cast<float>(kBatchNormEps));
       for (size_t k = 0; k < per_channel; ++k) w_expected.data[o * per_channel + k] *= scale;
       b_expected.data.push_back(-mean.data[o] * scale);
     }

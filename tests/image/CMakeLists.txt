@@ -2,6 +2,5 @@
 xfeat_add_test(test_image
   SOURCES test_resize_area.cc test_resize_no_allocation.cc test_image_file.cc test_golden_inputs.cc
   LIBS xfeat_image xfeat_platform)
-# The JPEG fixture is written with stb_image_write (Debian's libstb, found by platform/).
-target_include_directories(test_image PRIVATE ${XFEAT_STB_INCLUDE_DIR})
-target_link_libraries(test_image PRIVATE ${XFEAT_STB_LIBRARY})
+# The JPEG fixture is written with stb_image_write (xfeat_stb: Debian's libstb, found by platform/).
+target_link_libraries(test_image PRIVATE xfeat_stb)

@@ -8,3 +8,7 @@ xfeat_add_test(test_match
     mnn_golden_test.cc
   LIBS xfeat_match xfeat_platform)
 xfeat_add_test(test_match_no_allocation SOURCES mnn_no_allocation_test.cc LIBS xfeat_match)
+# aarch64 only: the NEON tile against the generic one.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  xfeat_add_test(test_match_neon SOURCES neon_similarity_tile_test.cc LIBS xfeat_match)
+endif()

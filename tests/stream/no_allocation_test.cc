@@ -1,7 +1,7 @@
 // Streaming must not touch the heap per frame: encoding (both formats) and writing to a file and
 // to a TCP sink with a reading and a stalled client (so sends, queueing and drops all happen).
-// This binary replaces the allocation functions with counting versions, like
-// tests/runtime/test_no_allocation.cc. Expected count in steady state: 0.
+// This binary replaces the allocation functions with counting versions
+// (tests/support/allocation_counter.h). Expected count in steady state: 0.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
@@ -11,9 +11,7 @@
 
 #include <atomic>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
-#include <new>
 #include <string>
 #include <thread>
 
@@ -21,60 +19,12 @@
 #include "platform/stream/open_sink.h"
 #include "platform/stream/tcp_sink.h"
 #include "tests/stream/random_frames.h"
-
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void* __libc_memalign(size_t, size_t);
-extern "C" void __libc_free(void*);
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  }
-}
-}  // namespace
-
-extern "C" void* malloc(size_t n) {
-  count();
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t n, size_t m) {
-  count();
-  return __libc_calloc(n, m);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  count();
-  return __libc_realloc(p, n);
-}
-extern "C" void free(void* p) { __libc_free(p); }
-
-void* operator new(size_t n) {
-  count();
-  if (void* p = __libc_malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](size_t n) { return operator new(n); }
-void* operator new(size_t n, std::align_val_t a) {
-  count();
-  if (void* p = __libc_memalign(static_cast<size_t>(a), n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, size_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete(void* p, size_t, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, size_t, std::align_val_t) noexcept { __libc_free(p); }
+#include "tests/support/allocation_counter.h"
 
 namespace xfeat::stream {
 namespace {
+
+using xfeat::testing::AllocationCounter;
 
 constexpr int kCapacity = 1024;
 constexpr int kFrames = 300;
@@ -131,16 +81,10 @@ TEST(StreamNoAllocation, EncodingAndWritingDoNotAllocatePerFrame) {
   ASSERT_TRUE(binary.encode(*f).is_ok());
   ASSERT_TRUE(tcp->write(binary.data(), binary.size()).is_ok());
 
-  g_counting = true;
-  void* probe = std::malloc(16);
-  delete new int(1);
-  g_counting = false;
-  std::free(probe);
-  ASSERT_EQ(g_allocations.load(), 2) << "allocation counting does not work in this binary";
+  ASSERT_EQ(AllocationCounter::probe(), 2) << "allocation counting does not work in this binary";
 
-  g_allocations = 0;
   bool all_ok = true;
-  g_counting = true;
+  AllocationCounter::start();
   for (int i = 0; i < kFrames; ++i) {
     f->frame = static_cast<uint64_t>(i);
     f->count = (i * 97) % (kCapacity + 1);
@@ -152,10 +96,10 @@ TEST(StreamNoAllocation, EncodingAndWritingDoNotAllocatePerFrame) {
     all_ok &= tcp->flush().is_ok();
     (void)tcp->stats();
   }
-  g_counting = false;
+  AllocationCounter::stop();
 
   EXPECT_TRUE(all_ok);
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(AllocationCounter::count(), 0);
   const SinkStats stats = tcp->stats();
   EXPECT_GT(stats.frames_dropped, 0u) << "the stalled client should have lost frames";
   std::printf("tcp: %llu sent, %llu dropped over %d frames\n",

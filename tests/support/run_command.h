@@ -33,11 +33,64 @@ inline std::string make_temp_dir(const std::string& tag) {
   return dir ? std::string(dir) : std::string();
 }
 
+// Cross builds run their tests under an emulator (CMAKE_CROSSCOMPILING_EMULATOR: qemu-aarch64),
+// but std::system's /bin/sh is the build host's, which cannot execute a target binary itself
+// without binfmt_misc. So when the command starts with a program of the test's own architecture
+// (an ELF file with its e_machine: the CLI, the generator), it is prefixed with the emulator:
+// tests/CMakeLists.txt defines XFEAT_TEST_EMULATOR for cross builds ("qemu-aarch64 -cpu cortex-a53
+// -L /usr/aarch64-linux-gnu"); the environment variable of the same name overrides it (empty:
+// run directly, as on the board itself). Only the first program of a command is considered:
+// put build programs first, not inside pipelines.
+inline bool is_own_architecture_elf(const std::string& path) {
+#if defined(__aarch64__)
+  constexpr unsigned kOwnMachine = 183;  // EM_AARCH64
+#elif defined(__x86_64__)
+  constexpr unsigned kOwnMachine = 62;   // EM_X86_64
+#else
+  constexpr unsigned kOwnMachine = 0xffff;
+#endif
+  std::ifstream f(path, std::ios::binary);
+  unsigned char h[20] = {};
+  if (!f.read(reinterpret_cast<char*>(h), sizeof h)) return false;
+  if (h[0] != 0x7f || h[1] != 'E' || h[2] != 'L' || h[3] != 'F') return false;
+  const unsigned machine = h[5] == 2 ? (h[18] << 8 | h[19]) : (h[18] | h[19] << 8);  // EI_DATA: endianness
+  return machine == kOwnMachine;
+}
+
+inline std::string with_emulator(const std::string& command) {
+#ifdef XFEAT_TEST_EMULATOR
+  const char* env = std::getenv("XFEAT_TEST_EMULATOR");
+  const std::string emulator = env ? env : XFEAT_TEST_EMULATOR;
+  if (emulator.empty()) return command;
+  // The first word that is not a VAR=value assignment, unquoted.
+  size_t begin = 0;
+  for (;;) {
+    begin = command.find_first_not_of(" \t", begin);
+    if (begin == std::string::npos) return command;
+    const size_t end = command.find_first_of(" \t", begin);
+    const std::string word = command.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    if (word.find('=') != std::string::npos && word.find('/') > word.find('=')) {
+      if (end == std::string::npos) return command;
+      begin = end;
+      continue;
+    }
+    std::string program = word;
+    if (program.size() >= 2 && (program.front() == '\'' || program.front() == '"') && program.back() == program.front())
+      program = program.substr(1, program.size() - 2);
+    if (!is_own_architecture_elf(program)) return command;
+    return command.substr(0, begin) + emulator + " " + command.substr(begin);
+  }
+#else
+  return command;
+#endif
+}
+
 inline CommandResult run_command(const std::string& command) {
   static int counter = 0;
   const std::string base = make_temp_dir("cmd") + "/" + std::to_string(counter++);
   CommandResult r;
-  const int status = std::system((command + " >" + base + ".out 2>" + base + ".err </dev/null").c_str());
+  const int status =
+      std::system((with_emulator(command) + " >" + base + ".out 2>" + base + ".err </dev/null").c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(base + ".out");
   r.err = slurp(base + ".err");

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <vector>
 
@@ -183,27 +184,29 @@ TEST_P(FundamentalRansac, RecoversEpipolarGeometryAmongOutliers) {
   ASSERT_TRUE(result.found);
   EXPECT_NEAR(result.model.norm(), 1.0, 1e-9);
 
-  int truth = 0, recalled = 0, false_positives = 0, inconsistent = 0;
+  // Flags are compared with those the true F gives at the same threshold: they differ only for
+  // points near the threshold, where the estimate's small error decides.
+  int truth = 0, recalled = 0, false_positives = 0, disagreements = 0;
   double sq_sum = 0.0;
   for (int i = 0; i < n; ++i) {
+    disagreements += inliers[i] != (sampson_sq_distance(s.f, s.c.p0[i], s.c.p1[i]) < options.threshold_px * options.threshold_px);
     if (s.c.truth[i]) {
       ++truth;
       recalled += inliers[i];
       // The estimated F on noise-free positions: how far it is from the true geometry.
       sq_sum += sampson_sq_distance(result.model, s.c.p0[i], s.c.p1_exact[i]);
-    } else if (inliers[i]) {
-      ++false_positives;
-      // A random point flagged inlier must lie near its epipolar line under the true F too.
-      inconsistent += sampson_sq_distance(s.f, s.c.p0[i], s.c.p1[i]) > 2.0 * 2.0;
+    } else {
+      false_positives += inliers[i];  // random points that happen to lie near their epipolar line
     }
   }
   const double rms = std::sqrt(sq_sum / truth);
   std::cout << "[ ransac   ] " << (GetParam() == GeometryModel::kFundamental7Point ? "7" : "8") << "-point: "
             << result.iterations << " iterations, recall " << recalled << "/" << truth << ", random points flagged "
-            << false_positives << ", rms Sampson vs truth " << rms << " px\n";
+            << false_positives << ", flags differing from the true F's " << disagreements << ", rms Sampson vs truth "
+            << rms << " px\n";
   EXPECT_GE(recalled, truth * 99 / 100);
-  EXPECT_EQ(inconsistent, 0);
-  EXPECT_LT(false_positives, n / 20);  // only the few random points that happen to lie on their line
+  EXPECT_LE(disagreements, n / 50);
+  EXPECT_LT(false_positives, n / 20);
   EXPECT_LT(rms, 0.3);
 }
 

@@ -1,43 +1,19 @@
 // update() must not touch the heap: the runtime allocates only at construction. The global
-// allocation functions of this test binary are replaced by counting ones. Every mode and
-// verification model runs several frames, with points appearing and disappearing.
+// allocation functions of this test binary are replaced by counting ones
+// (tests/support/allocation_counter.h). Every mode and verification model runs several frames,
+// with points appearing and disappearing.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "runtime/track/tracker.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/track/synthetic_sequence.h"
-
-// GCC sees the replaced operator new inlined next to the replaced delete's free() and warns about
-// a mismatch; here both sides are malloc/free by construction.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-// The array and nothrow forms forward to these two by default; deletes only free.
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace xfeat {
 namespace {
+
+using xfeat::testing::AllocationCounter;
 
 constexpr int kCapacity = 1024;
 constexpr int kFrames = 6;
@@ -65,12 +41,13 @@ TEST_P(TrackerNoAllocation, UpdateDoesNotAllocate) {
   options.verification = GetParam().verification;
   options.ransac.confidence = 1.0;  // the whole budget: every code path of the loop runs
   options.ransac.max_iterations = 50;
-  const long before_construction = g_allocations.load();
+  AllocationCounter::start();
   Tracker tracker(options);
   TrackFrame out(kCapacity);
-  EXPECT_GT(g_allocations.load(), before_construction);  // the counter works
+  AllocationCounter::stop();
+  EXPECT_GT(AllocationCounter::count(), 0);  // the counter works
 
-  const long before = g_allocations.load();
+  AllocationCounter::start();
   int matched = 0;
   for (int t = 0; t < kFrames; ++t) {
     ASSERT_TRUE(tracker.update(frames[t], &out).is_ok());
@@ -82,7 +59,8 @@ TEST_P(TrackerNoAllocation, UpdateDoesNotAllocate) {
   ASSERT_TRUE(tracker.update(frames[4], &out).is_ok());
   tracker.reset();
   ASSERT_TRUE(tracker.update(frames[1], &out).is_ok());
-  const long during = g_allocations.load() - before;
+  AllocationCounter::stop();
+  const long during = AllocationCounter::count();
   EXPECT_GT(matched, 500 * (kFrames - 1));
   EXPECT_EQ(during, 0) << "update() allocated " << during << " times";
 }

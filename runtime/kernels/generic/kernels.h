@@ -32,6 +32,12 @@ void f32_avgpool4x4s4__generic(int c, int h, int w, const float* in, float* out)
 void f32_resize_bilinear__generic(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
                                   float* out);
 
+// The same with explicit source-per-destination ratios, as F.interpolate(scale_factor=s) runs it:
+// ratio = float(1.0 / s), output size floor(in * s) (not in/out: 480 * 0.6 -> 288 reads with
+// 1/0.6 rounded to float). f32_resize_bilinear is ratio = float(in) / out.
+void f32_resize_bilinear_scaled__generic(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
+                                         float ratio_y, float ratio_x, float* out);
+
 // 8-bit grey to fp32 divided by `divisor` (255 for the network input): a true division, as the
 // reference's `.float() / 255.0`; multiplying by 1/255 differs for half the byte values.
 // `stride_bytes` >= w; out is h x w.
@@ -58,5 +64,11 @@ void f32_softmax_heatmap8__generic(int h, int w, const float* logits, float* hea
 // Divide each pixel's c-vector by max(||v||2, 1e-12) (torch.nn.functional.normalize, dim=1).
 // in and out are c x pixels; out may alias in.
 void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out);
+
+// Fully connected layer on a batch: out[r][o] = clamp(bias[o] + sum_i in[r][i] * W[o][i]), sums in
+// ascending i. weights_t is W transposed, in_dim x out_dim (weights_t[i * out_dim + o] = W[o][i]);
+// in is rows x in_dim, out rows x out_dim, row-major. out must not overlap in.
+void f32_linear__generic(int rows, int in_dim, const float* in, int out_dim, const float* weights_t,
+                         const float* bias, float* out, float out_min, float out_max);
 
 }  // namespace xfeat::kernels

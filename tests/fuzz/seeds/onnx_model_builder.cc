@@ -3,7 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "codegen/io/xfeat_layer_table.h"
+#include "codegen/model/xfeat_architecture.h"
 
 namespace xfeat::fuzz {
 namespace {
@@ -84,7 +84,7 @@ std::string add_batchnorm(onnx::GraphProto& graph, const std::string& prefix,
   onnx::NodeProto& bn =
       add_node(graph, "BatchNormalization", prefix + "/BatchNormalization",
                {input, prefix + "/scale_output", prefix + "/B_output", mean, var}, output);
-  add_float(bn, "epsilon", codegen::kXFeatBatchNormEpsilon);
+  add_float(bn, "epsilon", static_cast<float>(codegen::kBatchNormEps));
   add_float(bn, "momentum", 0.9f);
   return output;
 }
@@ -118,18 +118,19 @@ onnx::ModelProto xfeat_backbone_model(const TensorMap* weights, const BackboneOp
   // reader, which only looks at Conv nodes and what consumes their outputs.
   std::string x = "image";
   int exporter_number = 1000;
-  for (const codegen::ConvLayerSpec& spec : codegen::xfeat_conv_layers()) {
+  for (const codegen::LayerSpec& spec : codegen::backbone_layers()) {
     const std::string& layer = spec.name;
-    const bool kept = spec.basic_layer && options.batchnorm == BatchNormForm::kKept;
-    const std::string source = spec.basic_layer ? layer + ".layer.0" : layer;
+    const bool basic_layer = codegen::has_batchnorm(spec);
+    const bool kept = basic_layer && options.batchnorm == BatchNormForm::kKept;
+    const std::string source = codegen::weight_module(spec);
     // Plain convs keep their names in real exports; BasicLayer weights get exporter numbers.
-    const bool canonical = options.canonical_names || !spec.basic_layer;
+    const bool canonical = options.canonical_names || !basic_layer;
     const std::string weight = canonical ? source + ".weight" : std::to_string(exporter_number++);
     const std::string bias = canonical ? source + ".bias" : std::to_string(exporter_number++);
-    add_initializer(graph, weight, spec.weight_shape(), lookup(weights, source + ".weight"));
+    add_initializer(graph, weight, codegen::weight_shape(spec), lookup(weights, source + ".weight"));
     std::vector<std::string> inputs = {x, weight};
     if (!kept) {
-      add_initializer(graph, bias, {spec.out_channels}, lookup(weights, source + ".bias"));
+      add_initializer(graph, bias, {spec.out_c}, lookup(weights, source + ".bias"));
       inputs.push_back(bias);
     }
     onnx::NodeProto& conv =
@@ -141,14 +142,14 @@ onnx::ModelProto xfeat_backbone_model(const TensorMap* weights, const BackboneOp
     add_int(conv, "group", 1);
     x = conv.output(0);
     if (kept) {
-      const std::string bn = layer + ".layer.1";
+      const std::string& bn = spec.bn_name;
       const std::string mean =
           options.canonical_names ? bn + ".running_mean" : std::to_string(exporter_number++);
       const std::string var =
           options.canonical_names ? bn + ".running_var" : std::to_string(exporter_number++);
-      add_initializer(graph, mean, {spec.out_channels}, lookup(weights, bn + ".running_mean"));
-      add_initializer(graph, var, {spec.out_channels}, lookup(weights, bn + ".running_var"));
-      x = add_batchnorm(graph, "/" + bn, x, spec.out_channels, mean, var);
+      add_initializer(graph, mean, {spec.out_c}, lookup(weights, bn + ".running_mean"));
+      add_initializer(graph, var, {spec.out_c}, lookup(weights, bn + ".running_var"));
+      x = add_batchnorm(graph, "/" + bn, x, spec.out_c, mean, var);
     }
   }
   graph.add_output()->set_name(x);
@@ -160,13 +161,13 @@ onnx::ModelProto xfeat_fine_matcher_model(const TensorMap* weights, LinearForm f
   onnx::GraphProto& graph = *model.mutable_graph();
   add_float_input(graph, "pairs");
   std::string x = "pairs";
-  for (const codegen::LinearLayerSpec& spec : codegen::xfeat_fine_matcher_layers()) {
+  for (const codegen::LayerSpec& spec : codegen::fine_matcher_layers()) {
     const std::string weight = spec.name + ".weight";
     const std::string bias = spec.name + ".bias";
     const std::vector<float>* w = lookup(weights, weight);
-    add_initializer(graph, bias, {spec.out_features}, lookup(weights, bias));
+    add_initializer(graph, bias, {spec.out_c}, lookup(weights, bias));
     if (form == LinearForm::kGemm) {
-      add_initializer(graph, weight, {spec.out_features, spec.in_features}, w);
+      add_initializer(graph, weight, codegen::weight_shape(spec), w);
       onnx::NodeProto& gemm = add_node(graph, "Gemm", "/" + spec.name + "/Gemm", {x, weight, bias},
                                        "/" + spec.name + "/Gemm_output");
       add_int(gemm, "transB", 1);
@@ -176,14 +177,14 @@ onnx::ModelProto xfeat_fine_matcher_model(const TensorMap* weights, LinearForm f
       std::vector<float> transposed;
       if (w) {
         transposed.resize(w->size());
-        for (int64_t o = 0; o < spec.out_features; ++o) {
-          for (int64_t i = 0; i < spec.in_features; ++i) {
-            transposed[static_cast<size_t>(i * spec.out_features + o)] =
-                (*w)[static_cast<size_t>(o * spec.in_features + i)];
+        for (int64_t o = 0; o < spec.out_c; ++o) {
+          for (int64_t i = 0; i < spec.in_c; ++i) {
+            transposed[static_cast<size_t>(i * spec.out_c + o)] =
+                (*w)[static_cast<size_t>(o * spec.in_c + i)];
           }
         }
       }
-      add_initializer(graph, weight, {spec.in_features, spec.out_features},
+      add_initializer(graph, weight, {spec.in_c, spec.out_c},
                       w ? &transposed : nullptr);
       x = add_node(graph, "MatMul", "/" + spec.name + "/MatMul", {x, weight},
                    "/" + spec.name + "/MatMul_output")
@@ -192,12 +193,12 @@ onnx::ModelProto xfeat_fine_matcher_model(const TensorMap* weights, LinearForm f
                    "/" + spec.name + "/Add_output")
               .output(0);
     }
-    if (!spec.batchnorm.empty()) {
-      const std::string mean = spec.batchnorm + ".running_mean";
-      const std::string var = spec.batchnorm + ".running_var";
-      add_initializer(graph, mean, {spec.out_features}, lookup(weights, mean));
-      add_initializer(graph, var, {spec.out_features}, lookup(weights, var));
-      x = add_batchnorm(graph, "/" + spec.batchnorm, x, spec.out_features, mean, var);
+    if (codegen::has_batchnorm(spec)) {
+      const std::string mean = spec.bn_name + ".running_mean";
+      const std::string var = spec.bn_name + ".running_var";
+      add_initializer(graph, mean, {spec.out_c}, lookup(weights, mean));
+      add_initializer(graph, var, {spec.out_c}, lookup(weights, var));
+      x = add_batchnorm(graph, "/" + spec.bn_name, x, spec.out_c, mean, var);
       x = add_node(graph, "Relu", "/" + spec.name + "/Relu", {x}, "/" + spec.name + "/Relu_output")
               .output(0);
     }

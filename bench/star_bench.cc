@@ -1,0 +1,109 @@
+#include "bench/star_bench.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "cli/commands.h"
+#include "runtime/star/dense_extractor.h"
+#include "runtime/star/star_matcher.h"
+#include "xfeat_model.h"
+
+namespace xfeat::cli {
+namespace {
+
+// The synthetic partner: frame0 moved by this many pixels, edges replicated.
+constexpr int kShiftX = 5, kShiftY = 3;
+
+image::GrayImage shifted(const image::GrayImage& src, int dx, int dy) {
+  image::GrayImage out = src;
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x) {
+      const int sx = std::clamp(x - dx, 0, src.width - 1), sy = std::clamp(y - dy, 0, src.height - 1);
+      out.pixels[static_cast<size_t>(y) * src.width + x] = src.pixels[static_cast<size_t>(sy) * src.width + sx];
+    }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double p90(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(0.9 * (v.size() - 1) + 0.5))];
+}
+
+double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+}  // namespace
+
+int star_bench(const ImageFrame& frame0, const std::string& source, const std::string& partner_path, int pairs,
+               int warmup, bool json) {
+  const StarModelDesc model = model::default_star_model();
+  DenseExtractor extractor(model, kStarTopK, /*threads=*/1);  // single thread, as `xfeat bench`
+  StarMatcher matcher(*model.fine_matcher, extractor.capacity(), &extractor.pool());
+  DenseFeatures points0(extractor.capacity()), points1(extractor.capacity());
+  StarMatches matches(extractor.capacity());
+
+  image::GrayImage partner;
+  std::string partner_name = partner_path;
+  if (partner_path.empty()) {
+    partner = shifted(frame0.frame, kShiftX, kShiftY);
+    partner_name = "shifted copy";
+  } else {
+    ImageFrame loaded;
+    Status s = load_image_frame(partner_path, extractor.frame_width(), extractor.frame_height(), &loaded);
+    if (!s) return fail("bench", s);
+    partner = std::move(loaded.frame);
+  }
+
+  std::vector<double> pair_ms, extract_ms, match_ms;
+  for (int i = 0; i < warmup + pairs; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Status s = extractor.extract(image::view_of(frame0.frame), &points0);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (s) s = extractor.extract(image::view_of(partner), &points1);
+    const auto t2 = std::chrono::steady_clock::now();
+    if (s) s = matcher.match(points0, points1, &matches);
+    const auto t3 = std::chrono::steady_clock::now();
+    if (!s) return fail("bench", s);
+    if (i < warmup) continue;
+    pair_ms.push_back(ms_between(t0, t3));
+    extract_ms.push_back(ms_between(t0, t1));
+    extract_ms.push_back(ms_between(t1, t2));
+    match_ms.push_back(ms_between(t2, t3));
+  }
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  const DenseGraphDesc& lo = extractor.graph(0);
+  const DenseGraphDesc& hi = extractor.graph(1);
+  if (json) {
+    std::printf(
+        "{\"mode\": \"star\", \"frame_size\": \"%dx%d\", \"network_sizes\": [\"%dx%d\", \"%dx%d\"], \"threads\": 1, "
+        "\"kernels\": \"generic\", \"pairs\": %d, \"pair_ms_median\": %.3f, \"pair_ms_p90\": %.3f, "
+        "\"extract_ms_median\": %.3f, \"match_ms_median\": %.3f, \"points\": [%d, %d], \"coarse_matches\": %d, "
+        "\"matches\": %d, \"arena_bytes\": %zu, \"peak_rss_kb\": %ld, \"image\": \"%s\", \"partner\": \"%s\"}\n",
+        lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h, pairs, median(pair_ms), p90(pair_ms),
+        median(extract_ms), median(match_ms), points0.count, points1.count, matcher.coarse_matches(), matches.count,
+        extractor.arena_bytes(), usage.ru_maxrss, source.c_str(), partner_name.c_str());
+  } else {
+    std::printf("xfeat bench --star: %s + %s, %dx%d frames (networks %dx%d and %dx%d), 1 thread, generic kernels\n",
+                source.c_str(), partner_name.c_str(), lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h);
+    std::printf("  pair: median %.2f ms, p90 %.2f ms over %d pairs (%.2f pairs/s)\n", median(pair_ms), p90(pair_ms),
+                pairs, 1000.0 / median(pair_ms));
+    std::printf("  dense extraction per frame: median %.2f ms; match (MNN + refinement): median %.2f ms\n",
+                median(extract_ms), median(match_ms));
+    std::printf("  %d + %d points, %d mutual, %d refined matches; arena %zu bytes, peak RSS %ld kB\n", points0.count,
+                points1.count, matcher.coarse_matches(), matches.count, extractor.arena_bytes(), usage.ru_maxrss);
+  }
+  return 0;
+}
+
+}  // namespace xfeat::cli

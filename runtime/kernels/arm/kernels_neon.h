@@ -1,0 +1,39 @@
+// NEON fp32 kernels for ARMv8.0-A AdvSIMD (Cortex-A53: fp32 FMA, no fp16 arithmetic, no dot
+// product). Each mirrors the generic kernel of the same operation (runtime/kernels/generic/
+// kernels.h, the specification) and is tested against it (tests/kernels/neon_*_test.cc).
+// codegen/emit/kernel_selection.cc picks them per layer; only aarch64 builds compile them.
+//
+// Names: <dtype>_<op>__neon_<tile>, tile = output channels x pixels of the register tile (MRxNR)
+// or the elements per iteration (x4). Same argument lists as the generic kernels; the conv
+// kernels read weights and bias packed as WeightLayout::kOutputBlocked8 (weight_layout.h).
+//
+// Tolerance against the generic kernels (both round differently from exact arithmetic: NEON
+// fuses multiply-adds and sums in another order):
+//   convolutions: |neon - generic| <= 4 * FLT_EPSILON * sqrt(K) * (|bias| + sum |w * x|), K the
+//     reduction length (in_c * 9 or in_c) plus one for the bias; the bound each of them keeps
+//     against exact arithmetic (2 * eps * sqrt(K) * magnitude, the generic test's), twice.
+//   softmax_heatmap8: exp is a degree-5 polynomial (<= 2 ulp against std::exp), so each
+//     probability is within 1e-6 relative of the generic one, and logits more than 87.3 below
+//     the cell's maximum give exactly 0 where the generic kernel gives a value below 1.2e-38.
+#pragma once
+
+#include <cstddef>
+
+namespace xfeat::kernels {
+
+// 3x3 convolution, zero padding 1, bias and clamp fused: 8 output channels x 8 pixels per tile.
+// s1: out is out_c x h x w.  s2: out is out_c x ((h+1)/2) x ((w+1)/2). out must not overlap in.
+void f32_conv3x3s1p1__neon_8x8(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+                               const float* bias, float* out, float out_min, float out_max);
+void f32_conv3x3s2p1__neon_8x8(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+                               const float* bias, float* out, float out_min, float out_max);
+
+// 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 8 pixels per tile.
+void f32_conv1x1__neon_8x8(int in_c, int pixels, const float* in, int out_c, const float* weights,
+                           const float* bias, float* out, float out_min, float out_max);
+
+// Keypoint heatmap (see f32_softmax_heatmap8__generic), 4 cells per iteration, exp by a
+// 2-step range reduction and a degree-5 polynomial.
+void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, float* heat);
+
+}  // namespace xfeat::kernels

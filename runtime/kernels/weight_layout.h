@@ -1,0 +1,61 @@
+// Weight layouts the convolution kernels read, and the one function that produces each.
+//
+// The generic kernels read the folded weights as they are (OIHW, bias [out_c]). The NEON
+// register-tile kernels read them "output-channel blocked": output channels in blocks of `block`
+// (the tile height MR), and within a block the `block` weights of one (input channel, tap) side by
+// side, so one vector load feeds a column of the register tile:
+//
+//   packed[((ob * in_c + ic) * taps + t) * block + j] = oihw[((ob * block + j) * in_c + ic) * taps + t]
+//   packed_bias[ob * block + j]                       = bias[ob * block + j]
+//
+// with taps = kernel * kernel (9 or 1, row-major ky, kx) and zeros for output channels past
+// out_c, so a partial last block computes zeros that the kernel does not store. codegen
+// (codegen/emit/weight_packer.cc) packs at build time; the kernel tests pack with the same code.
+// Host and device code: no intrinsics here.
+#pragma once
+
+#include <cassert>
+#include <cstddef>
+
+namespace xfeat::kernels {
+
+enum class WeightLayout {
+  kOihw,            // as folded: OIHW weights, bias [out_c]
+  kOutputBlocked8,  // output channels in blocks of 8 (the 8-row NEON tiles), zero padded
+};
+
+// Output channels per block of a layout (1 for OIHW: nothing is padded).
+constexpr int weight_layout_block(WeightLayout layout) { return layout == WeightLayout::kOutputBlocked8 ? 8 : 1; }
+
+// out_c rounded up to the layout's block: the length of the packed bias.
+constexpr size_t packed_bias_floats(WeightLayout layout, int out_c) {
+  const size_t block = static_cast<size_t>(weight_layout_block(layout));
+  return (static_cast<size_t>(out_c) + block - 1) / block * block;
+}
+
+constexpr size_t packed_weight_floats(WeightLayout layout, int out_c, int in_c, int taps) {
+  return packed_bias_floats(layout, out_c) * static_cast<size_t>(in_c) * static_cast<size_t>(taps);
+}
+
+// Packs OIHW `weights` ([out_c][in_c][taps]) and `bias` ([out_c]) into `packed_weights`
+// (packed_weight_floats) and `packed_bias` (packed_bias_floats).
+inline void pack_conv_weights(WeightLayout layout, int out_c, int in_c, int taps, const float* weights,
+                              const float* bias, float* packed_weights, float* packed_bias) {
+  assert(out_c > 0 && in_c > 0 && taps > 0);
+  const int block = weight_layout_block(layout);
+  const int padded_c = static_cast<int>(packed_bias_floats(layout, out_c));
+  for (int oc = 0; oc < padded_c; ++oc) packed_bias[oc] = oc < out_c ? bias[oc] : 0.0f;
+  for (int ob = 0; ob < padded_c / block; ++ob) {
+    for (int ic = 0; ic < in_c; ++ic) {
+      for (int t = 0; t < taps; ++t) {
+        float* dst = packed_weights + ((static_cast<size_t>(ob) * in_c + ic) * taps + t) * block;
+        for (int j = 0; j < block; ++j) {
+          const int oc = ob * block + j;
+          dst[j] = oc < out_c ? weights[(static_cast<size_t>(oc) * in_c + ic) * taps + t] : 0.0f;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace xfeat::kernels

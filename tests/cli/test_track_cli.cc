@@ -1,0 +1,584 @@
+// `xfeat track` as a user runs it, on the 20 TUM fr2_desk frames: the tracker's invariants as
+// they appear in the stream (ids, ages, prev_* chaining, no id reuse, source-pixel coordinates),
+// JSONL and binary carrying the same frames, reference-frame mode, verification, --draw,
+// --max-frames, every bad input, and a TCP sink with a reading and a stalled client.
+//
+// Runs of the full sequence are shared between tests (each takes seconds); everything else uses
+// --max-frames or fails before the first frame.
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "platform/io/image_file.h"
+#include "platform/io/npy.h"
+#include "tests/cli/stream_frames.h"
+#include "tests/support/run_command.h"
+#include "tests/support/shared_data.h"
+
+extern char** environ;
+
+namespace xfeat {
+namespace {
+
+using ::xfeat::testing::count_entries;
+using ::xfeat::testing::decode_binary_stream;
+using ::xfeat::testing::make_temp_dir;
+using ::xfeat::testing::parse_jsonl_stream;
+using ::xfeat::testing::path_exists;
+using ::xfeat::testing::run_command;
+using ::xfeat::testing::slurp;
+using ::xfeat::testing::StreamFrame;
+using Clock = std::chrono::steady_clock;
+
+const std::string kXfeat = XFEAT_CLI_PATH;
+constexpr char kTum[] = "data/tum_fr2_desk";
+constexpr int kTumFrames = 20;
+constexpr float kTumWidth = 640, kTumHeight = 480;
+// JSONL coordinates have 3 decimals: a value and its copy agree within half of 0.001, plus the
+// float32 the parser reads them into.
+constexpr float kCoordTolerance = 0.001f;
+
+struct TrackRun {
+  testing::CommandResult result;
+  std::vector<StreamFrame> frames;
+  std::string parse_error;  // empty when the stream parsed
+};
+
+// `xfeat track --source images:DIR --out FILE --quiet EXTRA`, its stream read back.
+TrackRun run_track(const std::string& dir, const std::string& extra, bool binary = false) {
+  TrackRun run;
+  const std::string out = make_temp_dir("track") + (binary ? "/out.bin" : "/out.jsonl");
+  run.result = run_command(kXfeat + " track --source images:" + dir + " --out " + out + " --quiet " + extra);
+  const std::string bytes = slurp(out);
+  const bool ok = binary ? decode_binary_stream(bytes, &run.frames, &run.parse_error)
+                         : parse_jsonl_stream(bytes, &run.frames, &run.parse_error);
+  if (ok) run.parse_error.clear();
+  return run;
+}
+
+// The full TUM sequence in each format, run once for all the tests that read it.
+const TrackRun& tum_run(bool binary) {
+  static const TrackRun jsonl = run_track(testing::shared_root() + "/" + kTum, "");
+  if (!binary) return jsonl;
+  static const TrackRun bin = run_track(testing::shared_root() + "/" + kTum, "--format bin", true);
+  return bin;
+}
+
+#define ASSERT_RUN_OK(run)                                          \
+  ASSERT_EQ((run).result.exit_code, 0) << (run).result.err;         \
+  ASSERT_TRUE((run).parse_error.empty()) << (run).parse_error
+
+bool inside_source(float x, float y) { return x >= 0 && x < kTumWidth && y >= 0 && y < kTumHeight; }
+
+TEST(TrackCli, HelpDescribesEveryOption) {
+  const auto r = run_command(kXfeat + " track --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"--source", "--out", "--format", "--draw", "--reference-frame", "--max-frames",
+                             "--top-k", "--min-cossim", "--verify", "--quiet"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+}
+
+TEST(TrackCli, TumStreamKeepsTheTrackerInvariants) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  const TrackRun& run = tum_run(false);
+  ASSERT_RUN_OK(run);
+  ASSERT_EQ(run.frames.size(), static_cast<size_t>(kTumFrames));
+  EXPECT_TRUE(run.frames[0].tracks.empty()) << "frame 0 has nothing to be matched to";
+
+  struct Last {
+    float x, y;
+    int32_t age;
+  };
+  std::map<uint32_t, Last> previous;  // ids of frame k - 1
+  std::set<uint32_t> ever;            // ids of frames before k
+  uint32_t max_id = 0;
+  int continued = 0, started = 0, non_inliers = 0;
+  for (size_t k = 0; k < run.frames.size(); ++k) {
+    const StreamFrame& f = run.frames[k];
+    EXPECT_EQ(f.frame, k);
+    EXPECT_FALSE(f.has_homography) << "frame-to-frame mode reports no homography, frame " << k;
+    if (k > 0) {
+      EXPECT_GT(f.t_capture_us, run.frames[k - 1].t_capture_us) << "frame " << k;
+      EXPECT_GT(f.tracks.size(), 500u) << "frame " << k << " is barely tracked";
+    }
+    std::map<uint32_t, Last> current;
+    uint32_t frame_max_id = max_id;
+    for (const TrackedPoint& p : f.tracks) {
+      SCOPED_TRACE("frame " + std::to_string(k) + ", track " + std::to_string(p.track_id));
+      ASSERT_TRUE(current.emplace(p.track_id, Last{p.x, p.y, p.age}).second) << "id twice in one frame";
+      EXPECT_TRUE(inside_source(p.x, p.y)) << p.x << "," << p.y;
+      EXPECT_TRUE(inside_source(p.prev_x, p.prev_y)) << p.prev_x << "," << p.prev_y;
+      non_inliers += !p.inlier;
+      const auto before = previous.find(p.track_id);
+      if (before != previous.end()) {
+        ++continued;
+        EXPECT_EQ(p.age, before->second.age + 1);
+        EXPECT_NEAR(p.prev_x, before->second.x, kCoordTolerance) << "prev_x is its x of the frame before";
+        EXPECT_NEAR(p.prev_y, before->second.y, kCoordTolerance) << "prev_y is its y of the frame before";
+      } else {
+        ++started;
+        EXPECT_EQ(ever.count(p.track_id), 0u) << "an id that disappeared came back";
+        EXPECT_EQ(p.age, 1) << "a new track has age 1";
+        if (!ever.empty()) {
+          EXPECT_GT(p.track_id, max_id) << "new ids come from a monotonic counter";
+        }
+      }
+      frame_max_id = std::max(frame_max_id, p.track_id);
+    }
+    for (const auto& [id, last] : current) ever.insert(id);
+    max_id = frame_max_id;
+    previous = std::move(current);
+  }
+  EXPECT_GT(continued, 10000) << "tracks do continue across frames";
+  EXPECT_GT(started, 1000);
+  EXPECT_EQ(non_inliers, 0) << "without --verify every match is flagged an inlier";
+  EXPECT_NE(run.result.err.find("20 frames"), std::string::npos) << "the summary: " << run.result.err;
+}
+
+TEST(TrackCli, BinaryStreamCarriesTheSameFramesAsJsonl) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  const TrackRun& text = tum_run(false);
+  const TrackRun& bin = tum_run(true);
+  ASSERT_RUN_OK(text);
+  ASSERT_RUN_OK(bin);
+  ASSERT_EQ(bin.frames.size(), text.frames.size());
+  for (size_t k = 0; k < bin.frames.size(); ++k) {
+    const StreamFrame &a = text.frames[k], &b = bin.frames[k];
+    SCOPED_TRACE("frame " + std::to_string(k));
+    EXPECT_EQ(b.frame, a.frame);
+    EXPECT_EQ(b.t_capture_us, a.t_capture_us);
+    EXPECT_EQ(b.has_homography, a.has_homography);
+    ASSERT_EQ(b.tracks.size(), a.tracks.size());
+    for (size_t i = 0; i < a.tracks.size(); ++i) {
+      const TrackedPoint &p = a.tracks[i], &q = b.tracks[i];
+      ASSERT_EQ(q.track_id, p.track_id) << "record " << i;
+      EXPECT_NEAR(q.x, p.x, kCoordTolerance);
+      EXPECT_NEAR(q.y, p.y, kCoordTolerance);
+      EXPECT_NEAR(q.prev_x, p.prev_x, kCoordTolerance);
+      EXPECT_NEAR(q.prev_y, p.prev_y, kCoordTolerance);
+      EXPECT_EQ(q.age, p.age);
+      EXPECT_EQ(q.inlier, p.inlier);
+    }
+  }
+}
+
+TEST(TrackCli, ReferenceFrameModeReportsHomographiesAndFixedReferencePoints) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  XFEAT_REQUIRE_SHARED(first, "data/tum_fr2_desk/1311868169.163498.png");
+  constexpr int kFrames = 10;
+  const TrackRun run = run_track(dir, "--reference-frame 0 --max-frames " + std::to_string(kFrames));
+  ASSERT_RUN_OK(run);
+  ASSERT_EQ(run.frames.size(), static_cast<size_t>(kFrames));
+
+  // The reference's keypoints, as `xfeat extract` reports them (source pixels).
+  const std::string features = make_temp_dir("reference");
+  const auto ex = run_command(kXfeat + " extract " + first + " --out " + features);
+  ASSERT_EQ(ex.exit_code, 0) << ex.err;
+  io::NpyArray kp;
+  ASSERT_TRUE(io::read_npy(features + "/keypoints.npy", &kp).is_ok());
+  std::vector<std::pair<float, float>> reference;
+  for (int64_t i = 0; i < kp.shape[0]; ++i) reference.emplace_back(kp.f32[2 * i], kp.f32[2 * i + 1]);
+  std::sort(reference.begin(), reference.end());
+  auto is_reference_keypoint = [&](float x, float y) {
+    auto it = std::lower_bound(reference.begin(), reference.end(), std::make_pair(x - 2 * kCoordTolerance, -1.0f));
+    for (; it != reference.end() && it->first <= x + 2 * kCoordTolerance; ++it)
+      if (std::fabs(it->second - y) <= 2 * kCoordTolerance) return true;
+    return false;
+  };
+
+  int with_homography = 0;
+  std::map<uint32_t, std::pair<float, float>> anchor;  // id -> its reference position
+  for (const StreamFrame& f : run.frames) {
+    SCOPED_TRACE("frame " + std::to_string(f.frame));
+    with_homography += f.has_homography;
+    if (f.has_homography) {
+      EXPECT_TRUE(std::isfinite(f.homography[0]) && std::isfinite(f.homography[8]));
+      EXPECT_NE(f.homography[8], 0.0);
+    }
+    EXPECT_GT(f.tracks.size(), 100u);
+    for (const TrackedPoint& p : f.tracks) {
+      const auto [it, first_time] = anchor.emplace(p.track_id, std::make_pair(p.prev_x, p.prev_y));
+      if (first_time) {
+        EXPECT_TRUE(is_reference_keypoint(p.prev_x, p.prev_y))
+            << "track " << p.track_id << ": prev " << p.prev_x << "," << p.prev_y << " is no reference keypoint";
+      } else {
+        EXPECT_NEAR(p.prev_x, it->second.first, kCoordTolerance) << "track " << p.track_id;
+        EXPECT_NEAR(p.prev_y, it->second.second, kCoordTolerance) << "track " << p.track_id;
+      }
+    }
+  }
+  EXPECT_GE(with_homography, kFrames * 8 / 10) << "TUM's slow motion gives a homography on most frames";
+}
+
+void expect_some_inliers(const std::string& model) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  const TrackRun run = run_track(dir, "--verify " + model + " --max-frames 5");
+  ASSERT_RUN_OK(run);
+  ASSERT_EQ(run.frames.size(), 5u);
+  size_t inliers = 0, total = 0;
+  for (const StreamFrame& f : run.frames) {
+    for (const TrackedPoint& p : f.tracks) inliers += p.inlier;
+    total += f.tracks.size();
+  }
+  ASSERT_GT(total, 1000u);
+  EXPECT_GT(inliers, total / 2) << model << ": most matches of a static scene fit the model";
+  EXPECT_LT(inliers, total) << model << ": some matches are rejected";
+}
+
+TEST(TrackCli, VerifyHomographyFlagsInliers) { expect_some_inliers("homography"); }
+TEST(TrackCli, VerifyFundamentalFlagsInliers) { expect_some_inliers("fundamental"); }
+
+TEST(TrackCli, DrawWritesOneReadablePngPerFrame) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  const std::string draw = make_temp_dir("draw") + "/pictures";  // created by the command
+  const TrackRun run = run_track(dir, "--max-frames 4 --draw " + draw);
+  ASSERT_RUN_OK(run);
+  ASSERT_EQ(run.frames.size(), 4u);
+  EXPECT_EQ(count_entries(draw), 4) << "one PNG per frame and nothing else";
+  for (int k = 0; k < 4; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/frame_%06d.png", k);
+    image::GrayImage img;
+    const Status s = io::read_gray_image(draw + name, &img);
+    ASSERT_TRUE(s.is_ok()) << s.message();
+    EXPECT_GT(img.width, 0);
+    EXPECT_GT(img.height, 0);
+  }
+}
+
+TEST(TrackCli, MaxFramesStopsEarly) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  const TrackRun run = run_track(dir, "--max-frames 3");
+  ASSERT_RUN_OK(run);
+  ASSERT_EQ(run.frames.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(run.frames[k].frame, k);
+  EXPECT_NE(run.result.err.find("3 frames"), std::string::npos) << run.result.err;
+}
+
+// --- bad input --------------------------------------------------------------------------------
+
+// A small valid grey image (any texture does: the command resizes it).
+void write_test_pgm(const std::string& path) {
+  constexpr int kW = 96, kH = 72;
+  std::ofstream f(path, std::ios::binary);
+  f << "P5\n" << kW << " " << kH << "\n255\n";
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) f.put(static_cast<char>(((x / 8 + y / 8) % 2) * 160 + (x * 7 + y * 13) % 64));
+}
+
+struct BadInput {
+  std::string what;
+  std::string args;      // after `xfeat track`
+  std::string expected;  // must appear in stderr
+  std::string out;       // the --out file that must not exist afterwards ("" = not a file sink)
+};
+
+TEST(TrackCli, BadInputIsAClearErrorBeforeAnyOutput) {
+  const std::string tmp = make_temp_dir("track_bad");
+  const std::string good = tmp + "/good", empty = tmp + "/empty", out = tmp + "/out.jsonl";
+  ASSERT_EQ(run_command("mkdir " + good + " " + empty).exit_code, 0);
+  write_test_pgm(good + "/a.pgm");
+  const std::string source = " --source images:" + good;
+  const std::vector<BadInput> cases = {
+      {"missing directory", "--source images:" + tmp + "/missing --out " + out, tmp + "/missing", out},
+      {"empty directory", "--source images:" + empty + " --out " + out, empty, out},
+      {"unknown scheme", "--source foo:bar --out " + out, "foo:bar", out},
+      {"bad host", source + " --out tcp://256.1.1.1:9", "tcp://256.1.1.1:9", ""},
+      {"bad port", source + " --out tcp://127.0.0.1:99999", "tcp://127.0.0.1:99999", ""},
+      {"unwritable path", source + " --out /nonexistent/dir/out.jsonl", "/nonexistent/dir/out.jsonl",
+       "/nonexistent/dir/out.jsonl"},
+      {"unknown format", source + " --format xml --out " + out, "'xml'", out},
+      {"unknown model", source + " --verify affine --out " + out, "'affine'", out},
+  };
+  for (const BadInput& c : cases) {
+    SCOPED_TRACE(c.what + ": xfeat track " + c.args);
+    const auto r = run_command(kXfeat + " track " + c.args + " --quiet");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("xfeat track: error:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << "the message names " << c.expected << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    if (!c.out.empty()) {
+      EXPECT_FALSE(path_exists(c.out)) << "a run that failed before frame 0 left " << c.out;
+    }
+  }
+}
+
+TEST(TrackCli, MissingCameraIsNamed) {
+  if (path_exists("/dev/video0")) GTEST_SKIP() << "/dev/video0 exists on this machine";
+  const std::string out = make_temp_dir("track_v4l2") + "/out.jsonl";
+  const auto r = run_command(kXfeat + " track --source v4l2:/dev/video0 --quiet --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("xfeat track: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/dev/video0"), std::string::npos) << r.err;
+  EXPECT_FALSE(path_exists(out));
+}
+
+TEST(TrackCli, UnreadableImageMidSequenceNamesTheFile) {
+  const std::string dir = make_temp_dir("track_unreadable");
+  write_test_pgm(dir + "/a.pgm");  // frame 0 is fine
+  ASSERT_EQ(run_command("printf 'not an image' > " + dir + "/x.png").exit_code, 0);
+  const std::string out = make_temp_dir("track_unreadable_out") + "/out.jsonl";
+  const auto r = run_command(kXfeat + " track --source images:" + dir + " --quiet --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("xfeat track: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(dir + "/x.png"), std::string::npos) << "the message names the file: " << r.err;
+  // Frame 0 was streamed before the failure: it stays, whole.
+  std::vector<StreamFrame> frames;
+  std::string error;
+  EXPECT_TRUE(parse_jsonl_stream(slurp(out), &frames, &error)) << error;
+  EXPECT_EQ(frames.size(), 1u);
+}
+
+TEST(TrackCli, UnreadableFirstImageNamesTheFile) {
+  const std::string dir = make_temp_dir("track_unreadable_first");
+  ASSERT_EQ(run_command("printf 'not an image' > " + dir + "/x.png").exit_code, 0);
+  const auto r = run_command(kXfeat + " track --source images:" + dir + " --quiet --out -");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("xfeat track: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(dir + "/x.png"), std::string::npos) << "the message names the file: " << r.err;
+  EXPECT_TRUE(r.out.empty()) << "nothing on the stream: " << r.out;
+}
+
+// DISABLED until cli/track_command.cc checks the first frame (or the --draw directory) before
+// it creates outputs: today a directory whose first image is unreadable leaves an empty --out
+// file, and any source error leaves the --draw directory it created.
+TEST(TrackCli, FailureBeforeTheFirstFrameCreatesNoOutput) {
+  const std::string dir = make_temp_dir("track_first_bad");
+  ASSERT_EQ(run_command("printf 'not an image' > " + dir + "/x.png").exit_code, 0);
+  const std::string tmp = make_temp_dir("track_first_bad_out");
+  const std::string out = tmp + "/out.jsonl", draw = tmp + "/draw";
+  auto r = run_command(kXfeat + " track --source images:" + dir + " --quiet --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(dir + "/x.png"), std::string::npos) << r.err;
+  EXPECT_FALSE(path_exists(out)) << "an unreadable first image leaves no (empty) output file";
+  r = run_command(kXfeat + " track --source images:" + tmp + "/missing --quiet --out " + out + " --draw " + draw);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(path_exists(draw)) << "a source that cannot open leaves no --draw directory";
+}
+
+// --- TCP sink ---------------------------------------------------------------------------------
+
+constexpr auto kChildLimit = std::chrono::seconds(60);
+
+// A port the kernel had free a moment ago (the caller retries if someone takes it meanwhile).
+int free_loopback_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a = {};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  socklen_t size = sizeof a;
+  int port = -1;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size) == 0)
+    port = ntohs(a.sin_port);
+  ::close(fd);
+  return port;
+}
+
+// The command in the background, stdin/stdout on /dev/null and stderr into a file.
+pid_t spawn(const std::vector<std::string>& argv, const std::string& stderr_path) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+// Exit code of the child, or -1 if a signal ended it; kills it once `deadline` passes
+// (*killed = true). Never waits past the deadline plus the kill.
+int wait_child(pid_t pid, Clock::time_point deadline, bool* killed) {
+  *killed = false;
+  for (;;) {
+    int status = 0;
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (done < 0) return -1;
+    if (Clock::now() > deadline) {
+      *killed = true;
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+// Connects to 127.0.0.1:port; receive_buffer > 0 shrinks the socket's buffer first (a stalled
+// client then backs up sooner). Receives time out, so a reader never blocks forever.
+int connect_loopback(int port, int receive_buffer) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (receive_buffer > 0) ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof receive_buffer);
+  const timeval timeout = {30, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  sockaddr_in a = {};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+int local_port(int fd) {
+  sockaddr_in a = {};
+  socklen_t size = sizeof a;
+  return ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size) == 0 ? ntohs(a.sin_port) : -1;
+}
+
+struct TcpRun {
+  int exit_code = -1;
+  bool killed = false;
+  std::string err;        // the command's stderr
+  std::string received;   // everything the reading client got
+  int reader_port = -1, stalled_port = -1;  // the clients' local ports (their peer names)
+};
+
+// `xfeat track --out tcp://127.0.0.1:PORT` with a client that reads everything and one that
+// connects and never reads. Clients connect as soon as the sink listens (it says so on stderr).
+bool run_tcp_track(const std::string& dir, TcpRun* run) {
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    const int port = free_loopback_port();
+    if (port <= 0) continue;
+    const std::string err_path = make_temp_dir("track_tcp") + "/stderr";
+    const std::string listening = "tcp://127.0.0.1:" + std::to_string(port) + ": listening";
+    const pid_t pid = spawn({kXfeat, "track", "--source", "images:" + dir, "--out",
+                             "tcp://127.0.0.1:" + std::to_string(port), "--quiet"},
+                            err_path);
+    if (pid < 0) return false;
+    const auto deadline = Clock::now() + kChildLimit;
+
+    // Wait for the listening socket (or the child's end: a port someone took meanwhile).
+    bool up = false, exited = false;
+    while (!up && !exited && Clock::now() < deadline) {
+      up = slurp(err_path).find(listening) != std::string::npos;
+      int status = 0;
+      exited = !up && ::waitpid(pid, &status, WNOHANG) == pid;
+      if (!up && !exited) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (exited) {
+      if (slurp(err_path).find("cannot listen") != std::string::npos) continue;  // port taken: retry
+      run->err = slurp(err_path);
+      return false;
+    }
+
+    std::thread reader([&] {
+      int fd = -1;
+      while (fd < 0 && Clock::now() < deadline) {
+        fd = connect_loopback(port, 0);
+        if (fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      if (fd < 0) return;
+      run->reader_port = local_port(fd);
+      char buf[1 << 16];
+      for (ssize_t n; (n = ::recv(fd, buf, sizeof buf, 0)) > 0;) run->received.append(buf, static_cast<size_t>(n));
+      ::close(fd);
+    });
+    int stalled = -1;
+    while (stalled < 0 && Clock::now() < deadline) {
+      stalled = connect_loopback(port, 4096);
+      if (stalled < 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    run->stalled_port = stalled >= 0 ? local_port(stalled) : -1;
+    run->exit_code = wait_child(pid, deadline, &run->killed);
+    if (stalled >= 0) ::close(stalled);  // never read a byte
+    reader.join();
+    run->err = slurp(err_path);
+    return true;
+  }
+  return false;
+}
+
+struct ClientLine {
+  uint64_t sent = 0, lost = 0;
+  bool found = false;
+};
+
+// "  client N 127.0.0.1:PORT: S sent, L lost" of the final summary.
+ClientLine summary_for(const std::string& err, int port) {
+  ClientLine c;
+  const std::regex line("client [0-9]+ 127\\.0\\.0\\.1:" + std::to_string(port) + ": ([0-9]+) sent, ([0-9]+) lost");
+  std::smatch m;
+  if (std::regex_search(err, m, line)) {
+    c.found = true;
+    c.sent = std::stoull(m[1]);
+    c.lost = std::stoull(m[2]);
+  }
+  return c;
+}
+
+TEST(TrackCli, TcpReadingClientGetsWholeFramesWhileAStalledOneNeverBlocks) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  TcpRun run;
+  ASSERT_TRUE(run_tcp_track(dir, &run)) << "could not start the TCP run: " << run.err;
+  ASSERT_FALSE(run.killed) << "xfeat track hung (killed after 60 s): " << run.err;
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_GT(run.reader_port, 0) << "the reading client never connected";
+  ASSERT_GT(run.stalled_port, 0) << "the stalled client never connected";
+
+  std::vector<StreamFrame> frames;
+  std::string error;
+  ASSERT_TRUE(parse_jsonl_stream(run.received, &frames, &error)) << error;
+  // A client that connects late starts on a whole frame; from there it misses none.
+  ASSERT_FALSE(frames.empty()) << run.err;
+  EXPECT_EQ(frames.back().frame, static_cast<uint64_t>(kTumFrames - 1)) << "the reader got the last frame";
+  for (size_t i = 1; i < frames.size(); ++i) EXPECT_EQ(frames[i].frame, frames[i - 1].frame + 1) << "no gap";
+  EXPECT_NE(run.err.find("20 frames in"), std::string::npos) << run.err;
+  std::printf("reader received frames %llu..%llu\n", static_cast<unsigned long long>(frames.front().frame),
+              static_cast<unsigned long long>(frames.back().frame));
+}
+
+// DISABLED until cli/track_command.cc reads sink->stats() before sink->close(): close() frees
+// the client slots, so the per-client lines of the summary are never printed today.
+TEST(TrackCli, TcpSummaryReportsEachClientsLosses) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  TcpRun run;
+  ASSERT_TRUE(run_tcp_track(dir, &run)) << "could not start the TCP run: " << run.err;
+  ASSERT_FALSE(run.killed) << run.err;
+  std::vector<StreamFrame> frames;
+  std::string error;
+  ASSERT_TRUE(parse_jsonl_stream(run.received, &frames, &error)) << error;
+  const ClientLine reader = summary_for(run.err, run.reader_port);
+  const ClientLine stalled = summary_for(run.err, run.stalled_port);
+  ASSERT_TRUE(reader.found) << "no summary line for the reading client: " << run.err;
+  ASSERT_TRUE(stalled.found) << "no summary line for the stalled client: " << run.err;
+  EXPECT_EQ(reader.sent, frames.size());
+  EXPECT_EQ(reader.lost, 0u);
+  // 20 TUM frames (~2.4 MB of JSONL) fit in the sink's 1 MiB queue plus the kernel's socket
+  // buffers, so the stalled client may lose none here; bench/stream_stall_check.sh streams
+  // enough to make it lose frames. Every frame since it connected is either sent or lost.
+  EXPECT_LE(stalled.sent + stalled.lost, static_cast<uint64_t>(kTumFrames));
+  EXPECT_GT(stalled.sent + stalled.lost, 0u);
+}
+
+}  // namespace
+}  // namespace xfeat

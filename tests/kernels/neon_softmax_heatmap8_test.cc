@@ -1,0 +1,54 @@
+// f32_softmax_heatmap8__neon_rr2_p5_x4 against the generic kernel (aarch64 only): every cell tail
+// (w % 4), logits far apart (exp underflow, the max subtraction) and the XFeat 44x60 cell grid.
+// Tolerance (kernels_neon.h): 1e-6 relative, plus FLT_MIN where the polynomial flushes to 0.
+#include <gtest/gtest.h>
+
+#include <cfloat>
+#include <random>
+#include <vector>
+
+#include "runtime/kernels/arm/kernels_neon.h"
+#include "runtime/kernels/generic/kernels.h"
+#include "tests/kernels/kernel_test_data.h"
+
+namespace xfeat::kernels {
+namespace {
+
+using namespace xfeat::kernels::testing;
+
+constexpr int kLogits = 65;
+
+void compare(int h, int w, float range, uint32_t seed) {
+  std::mt19937 rng(seed);
+  GuardedBuffer logits(static_cast<size_t>(kLogits) * h * w);
+  fill_uniform(logits.data(), logits.size(), -range, range, rng);
+  GuardedBuffer expected(static_cast<size_t>(64) * h * w, kOutputGuard);
+  GuardedBuffer got(static_cast<size_t>(64) * h * w, kOutputGuard);
+  f32_softmax_heatmap8__generic(h, w, logits.data(), expected.data());
+  f32_softmax_heatmap8__neon_rr2_p5_x4(h, w, logits.data(), got.data());
+  ASSERT_TRUE(got.guards_intact()) << "h=" << h << " w=" << w << " range=" << range << " seed=" << seed;
+  for (size_t i = 0; i < got.size(); ++i) {
+    ASSERT_NEAR(got[i], expected[i], 1e-6 * expected[i] + FLT_MIN)
+        << "h=" << h << " w=" << w << " range=" << range << " seed=" << seed << " heat pixel " << i << " (row "
+        << i / (8 * w) << ", col " << i % (8 * w) << ")";
+  }
+}
+
+TEST(F32SoftmaxHeatmap8Neon, AllCellTails) {
+  for (int h : {1, 2, 3, 7}) {
+    for (int w : {1, 2, 3, 4, 5, 6, 7, 8, 13}) {
+      for (float range : {1.0f, 10.0f, 100.0f}) {
+        compare(h, w, range, kSeed);
+        if (::testing::Test::HasFatalFailure()) return;
+      }
+    }
+  }
+}
+
+TEST(F32SoftmaxHeatmap8Neon, XFeatCellGrid) {
+  compare(44, 60, 8.0f, kSeed);
+  compare(44, 60, 100.0f, kSeed + 1);
+}
+
+}  // namespace
+}  // namespace xfeat::kernels

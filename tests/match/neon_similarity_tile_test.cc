@@ -1,0 +1,56 @@
+// f32_similarity_tile__neon_4x16 against the generic tile (aarch64 only): every row tail (rows % 4),
+// column tails (cols % 16 and % 4), strides wider than the tile; cells outside the tile must stay
+// untouched. Tolerance: 4 * FLT_EPSILON * sqrt(64) * sum |a_k * b_k| (the NEON kernel fuses the
+// multiply-adds).
+#include <gtest/gtest.h>
+
+#include <cfloat>
+#include <cmath>
+#include <vector>
+
+#include "runtime/match/arm/f32_similarity_tile_neon.h"
+#include "runtime/match/f32_similarity_tile.h"
+#include "tests/match/random_descriptors.h"
+
+namespace xfeat {
+namespace {
+
+constexpr float kGuard = 12345.0f;
+
+TEST(F32SimilarityTileNeon4x16, MatchesGeneric) {
+  for (int rows : {1, 2, 3, 4, 5, 7, 8, 9, 64}) {
+    for (int cols : {1, 2, 3, 4, 5, 15, 16, 17, 19, 33, 63, 64}) {
+      const int b_t_stride = cols + 5, sim_stride = cols + 3;
+      const std::vector<float> a = testing::random_unit_descriptors(rows, 1000 + rows);
+      const std::vector<float> b = testing::random_unit_descriptors(cols, 2000 + cols);
+      std::vector<float> b_t(static_cast<size_t>(kDescriptorDim) * b_t_stride, kGuard);
+      for (int c = 0; c < cols; ++c)
+        for (int k = 0; k < kDescriptorDim; ++k) b_t[k * b_t_stride + c] = b[c * kDescriptorDim + k];
+      std::vector<float> expected(static_cast<size_t>(rows) * sim_stride, kGuard);
+      std::vector<float> got(expected.size(), kGuard);
+
+      f32_similarity_tile__generic(a.data(), rows, b_t.data(), b_t_stride, cols, expected.data(), sim_stride);
+      f32_similarity_tile__neon_4x16(a.data(), rows, b_t.data(), b_t_stride, cols, got.data(), sim_stride);
+
+      for (int r = 0; r < rows; ++r) {
+        for (int c = 0; c < sim_stride; ++c) {
+          const size_t i = static_cast<size_t>(r) * sim_stride + c;
+          if (c >= cols) {
+            ASSERT_EQ(got[i], kGuard) << "wrote outside the tile at " << r << "," << c << " (" << rows << "x" << cols
+                                      << ")";
+            continue;
+          }
+          double magnitude = 0.0;
+          for (int k = 0; k < kDescriptorDim; ++k)
+            magnitude += std::fabs(double(a[r * kDescriptorDim + k]) * b[c * kDescriptorDim + k]);
+          ASSERT_NEAR(got[i], expected[i], 4.0 * FLT_EPSILON * std::sqrt(double(kDescriptorDim)) * magnitude)
+              << "rows " << rows << " cols " << cols << " strides " << b_t_stride << "/" << sim_stride << " at " << r
+              << "," << c;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace xfeat
