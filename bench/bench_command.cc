@@ -1,10 +1,12 @@
 // `xfeat bench`: extraction time on this machine, as numbers (medians, never pass/fail).
+#include <dirent.h>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,19 +15,34 @@
 #include "bench/star_bench.h"
 #include "cli/image_frame.h"
 #include "runtime/extractor.h"
+#include "runtime/threads/thread_pool.h"
+#include "runtime/track/tracker.h"
 #include "xfeat_model.h"
 
 namespace xfeat::cli {
 namespace {
 
 constexpr char kHelp[] =
-    "usage: xfeat bench [--frames N] [--warmup N] [--image FILE] [--star] [--json]\n"
+    "usage: xfeat bench [--size WxH] [--threads N] [--frames N] [--warmup N] [--image FILE]\n"
+    "                   [--extract-only] [--star] [--json]\n"
     "\n"
-    "Runs the extractor (network and keypoint selection) on one frame N times, single thread,\n"
-    "and reports the median and 90th percentile time per frame, arena bytes and peak RSS.\n"
-    "  --frames N     timed frames (default 50)\n"
-    "  --warmup N     untimed frames first (default 3)\n"
-    "  --image FILE   frame to use (default $XFEAT_SHARED/golden/tum_00.pgm, else a synthetic pattern)\n"
+    "Times this build on this machine, as numbers (medians, never pass/fail):\n"
+    "  extraction  the extractor (network and keypoint selection) on one frame, N times: median and\n"
+    "              90th percentile per frame, and each layer's median time with the kernel it runs\n"
+    "  end to end  N frames of a sequence, each extracted, matched to the previous frame and tracked\n"
+    "              (the `xfeat track` loop without I/O): median, p90 and FPS\n"
+    "and the arena bytes, peak RSS and the kernels the generated graph calls.\n"
+    "  --size WxH     frame size; graphs are fixed at build time (XFEAT_FRAME_SIZE), so only the\n"
+    "                 built size exists and any other is an error (default: the built size)\n"
+    "  --threads N    threads each layer is split over (default: all cores)\n"
+    "  --frames N     timed frames of each part (default 50)\n"
+    "  --warmup N     untimed frames before each part (default 3)\n"
+    "  --image FILE   frame to use (default $XFEAT_SHARED/golden/tum_00.pgm, else a synthetic pattern);\n"
+    "                 the end-to-end sequence is $XFEAT_SHARED/data/tum_fr2_desk by default, else\n"
+    "                 this frame shifted a few pixels per frame\n"
+    "  --extract-only only the extraction part: each frame's work is one extract() (post-processing\n"
+    "                 included) and nothing else, e.g. to count one extraction's instructions as the\n"
+    "                 difference of --frames 2 and --frames 1 runs with --warmup 0\n"
     "  --json         one JSON object on stdout instead of text\n"
     "  --star         XFeat* instead: time per frame pair (N pairs), the default frame paired with\n"
     "                 golden/tum_05.pgm, an --image with a copy of itself shifted by a few pixels\n";
@@ -63,12 +80,81 @@ double percentile(std::vector<double> v, double p) {
   return v[i];
 }
 
+std::string shared_dir() {
+  const char* shared = std::getenv("XFEAT_SHARED");
+  return shared && *shared ? shared : "../shared";
+}
+
+bool file_exists(const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (f) std::fclose(f);
+  return f != nullptr;
+}
+
+// The PNG files of a directory, sorted by name (TUM names are timestamps).
+std::vector<std::string> png_files(const std::string& dir) {
+  std::vector<std::string> files;
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (const dirent* e = ::readdir(d)) {
+      const std::string name = e->d_name;
+      if (name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0) files.push_back(dir + "/" + name);
+    }
+    ::closedir(d);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// `src` moved by (dx, dy) pixels, edges replicated: a camera panning over the bench frame.
+image::GrayImage shifted_frame(const image::GrayImage& src, int dx, int dy) {
+  image::GrayImage out = src;
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x) {
+      const int sx = std::clamp(x - dx, 0, src.width - 1), sy = std::clamp(y - dy, 0, src.height - 1);
+      out.pixels[static_cast<size_t>(y) * src.width + x] = src.pixels[static_cast<size_t>(sy) * src.width + sx];
+    }
+  return out;
+}
+
+// Per-op times of one run of the graph, from the generated code's after_op hook: the time
+// between two calls is one op's (on all threads, up to its barrier).
+struct LayerClock {
+  std::vector<double> ms;  // [op_count] of the last frame
+  std::chrono::steady_clock::time_point last;
+  void start() { last = std::chrono::steady_clock::now(); }
+  static void after_op(void* user, int op) {
+    auto* self = static_cast<LayerClock*>(user);
+    const auto now = std::chrono::steady_clock::now();
+    self->ms[op] = std::chrono::duration<double, std::milli>(now - self->last).count();
+    self->last = now;
+  }
+};
+
+std::string json_escape(const std::string& v) {
+  std::string out;
+  for (char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+// The distinct kernels the graph calls, in first-use order.
+std::vector<std::string> kernel_names(const GraphDesc& g) {
+  std::vector<std::string> names;
+  std::set<std::string> seen;
+  for (int i = 0; i < g.op_count; ++i)
+    if (seen.insert(g.ops[i].kernel).second) names.push_back(g.ops[i].kernel);
+  return names;
+}
+
 }  // namespace
 
 int bench_command(int argc, char** argv) {
   CommandLine cl;
   Status s = cl.parse(argc, argv, {{"--frames", true}, {"--warmup", true}, {"--image", true}, {"--json", false},
-                                   {"--star", false}, {"--help", false}});
+                                   {"--star", false}, {"--size", true}, {"--threads", true},
+                                   {"--extract-only", false}, {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -76,19 +162,30 @@ int bench_command(int argc, char** argv) {
   int frames = 0, warmup = 0;
   if (s) s = cl.get_int("--frames", 50, 1, 1000000, &frames);
   if (s) s = cl.get_int("--warmup", 3, 0, 1000000, &warmup);
+  int threads = 0;
+  if (s) s = cl.get_int("--threads", 0, 1, 256, &threads);
   if (s && !cl.positionals().empty()) s = Status::error("bench takes no positional arguments (see --help)");
+  const GraphDesc& graph = model::default_graph();
+  if (s && cl.has("--size")) {
+    const std::string size = cl.get("--size");
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0)
+      s = Status::error("--size takes WxH, got '%s'", size.c_str());
+    else if (w != graph.frame_w || h != graph.frame_h)
+      s = Status::error("this build has graphs for %dx%d frames only: the frame size is fixed at build time by "
+                        "XFEAT_FRAME_SIZE (rebuild with -DXFEAT_FRAME_SIZE=%dx%d to bench %dx%d)",
+                        graph.frame_w, graph.frame_h, w, h, w, h);
+  }
+  if (s && cl.has("--star") && cl.has("--extract-only"))
+    s = Status::error("--star and --extract-only do not combine");
   if (!s) return fail("bench", s);
 
-  Extractor extractor(model::default_graph());
+  ExtractorOptions options;
+  options.threads = threads;  // 0: all cores
+  Extractor extractor(graph, options);
   std::string source = cl.get("--image");
-  if (source.empty()) {
-    const char* shared = std::getenv("XFEAT_SHARED");
-    const std::string golden = std::string(shared && *shared ? shared : "../shared") + "/golden/tum_00.pgm";
-    if (FILE* f = std::fopen(golden.c_str(), "rb")) {
-      std::fclose(f);
-      source = golden;
-    }
-  }
+  if (source.empty() && file_exists(shared_dir() + "/golden/tum_00.pgm")) source = shared_dir() + "/golden/tum_00.pgm";
   ImageFrame img;
   if (source.empty()) {
     img.frame = synthetic_frame(extractor.frame_width(), extractor.frame_height());
@@ -108,32 +205,131 @@ int bench_command(int argc, char** argv) {
     return star_bench(img, source, partner, frames, warmup, cl.has("--json"));
   }
 
+  const GraphDesc& g = extractor.graph();
+  const bool extract_only = cl.has("--extract-only");
+
+  // Extraction: one frame, `frames` times, with the per-op hook on.
+  LayerClock clock;
+  clock.ms.assign(static_cast<size_t>(g.op_count), 0.0);
+  const RunHooks hooks{LayerClock::after_op, &clock};
+  extractor.set_run_hooks(&hooks);
   Features features;
   std::vector<double> ms;
+  std::vector<std::vector<double>> layer_ms(static_cast<size_t>(g.op_count));
+  std::vector<double> graph_ms;  // sum of the ops: the network without keypoint selection
+  ms.reserve(static_cast<size_t>(frames));
+  for (auto& v : layer_ms) v.reserve(static_cast<size_t>(frames));
   for (int i = 0; i < warmup + frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    clock.start();
     s = extractor.extract(image::view_of(img.frame), features);
     const auto t1 = std::chrono::steady_clock::now();
     if (!s) return fail("bench", s);
-    if (i >= warmup) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (i < warmup) continue;
+    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    double sum = 0;
+    for (int op = 0; op < g.op_count; ++op) {
+      layer_ms[op].push_back(clock.ms[op]);
+      sum += clock.ms[op];
+    }
+    graph_ms.push_back(sum);
   }
+  extractor.set_run_hooks(nullptr);
+  const double median = percentile(ms, 0.5), p90 = percentile(ms, 0.9);
+  const double network_median = percentile(graph_ms, 0.5);
+  const int keypoints = features.count;
+
+  // End to end: a sequence, each frame extracted, matched to the previous one and tracked.
+  double e2e_median = 0, e2e_p90 = 0, matches_median = 0;
+  std::string sequence;
+  if (!extract_only) {
+    std::vector<image::GrayImage> seq;
+    const std::string tum = shared_dir() + "/data/tum_fr2_desk";
+    const std::vector<std::string> files = cl.get("--image").empty() ? png_files(tum) : std::vector<std::string>();
+    if (files.size() >= 2) {
+      for (const std::string& f : files) {
+        ImageFrame loaded;
+        s = load_image_frame(f, extractor.frame_width(), extractor.frame_height(), &loaded);
+        if (!s) return fail("bench", s);
+        seq.push_back(std::move(loaded.frame));
+      }
+      sequence = tum + " (" + std::to_string(files.size()) + " frames, cycled)";
+    } else {
+      for (int k = 0; k < 8; ++k) seq.push_back(shifted_frame(img.frame, 2 * k, k));  // a slow pan
+      sequence = source + " shifted 2 px right, 1 px down per frame (8 frames, cycled)";
+    }
+    Tracker tracker{TrackerOptions{}};
+    TrackFrame tracked(tracker.capacity());
+    std::vector<double> e2e, matches;
+    e2e.reserve(static_cast<size_t>(frames));
+    for (int i = 0; i < warmup + frames; ++i) {
+      const image::GrayImage& frame = seq[static_cast<size_t>(i) % seq.size()];
+      // A cycled sequence jumps back to its start: forget the frame before, as at a cut.
+      if (i % seq.size() == 0) tracker.reset();
+      const auto t0 = std::chrono::steady_clock::now();
+      s = extractor.extract(image::view_of(frame), features);
+      if (s) s = tracker.update(features, &tracked);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (!s) return fail("bench", s);
+      if (i < warmup || i % seq.size() == 0) continue;  // a first frame has nothing to match
+      e2e.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      matches.push_back(tracked.count);
+    }
+    if (e2e.empty()) return fail("bench", Status::error("--frames %d is too few for the end-to-end part", frames));
+    e2e_median = percentile(e2e, 0.5);
+    e2e_p90 = percentile(e2e, 0.9);
+    matches_median = percentile(matches, 0.5);
+  }
+  const double fps = 1000.0 / (extract_only ? median : e2e_median);
+
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
-  const double median = percentile(ms, 0.5), p90 = percentile(ms, 0.9);
-  const GraphDesc& g = extractor.graph();
+  const std::vector<std::string> kernels = kernel_names(g);
   if (cl.has("--json")) {
-    std::printf(
-        "{\"frame_size\": \"%dx%d\", \"network_size\": \"%dx%d\", \"arch\": \"%s\", \"threads\": 1, "
-        "\"kernels\": \"generic\", \"frames\": %d, \"extract_ms_median\": %.3f, \"extract_ms_p90\": %.3f, "
-        "\"fps\": %.2f, \"keypoints\": %d, \"arena_bytes\": %zu, \"peak_rss_kb\": %ld, \"image\": \"%s\"}\n",
-        g.frame_w, g.frame_h, g.net_w, g.net_h, arch_name(), frames, median, p90, 1000.0 / median, features.count,
-        g.arena_bytes, usage.ru_maxrss, source.c_str());
+    std::printf("{\"frame_size\": \"%dx%d\", \"network_size\": \"%dx%d\", \"arch\": \"%s\", \"threads\": %d, ",
+                g.frame_w, g.frame_h, g.net_w, g.net_h, arch_name(), extractor.threads());
+    std::printf("\"kernels\": [");
+    for (size_t k = 0; k < kernels.size(); ++k) std::printf("%s\"%s\"", k ? ", " : "", kernels[k].c_str());
+    std::printf("], \"frames\": %d, \"warmup\": %d, \"extract_ms_median\": %.3f, \"extract_ms_p90\": %.3f, "
+                "\"network_ms_median\": %.3f, \"keypoints\": %d, ",
+                frames, warmup, median, p90, network_median, keypoints);
+    if (extract_only)
+      std::printf("\"extract_only\": true, \"fps\": %.2f, ", fps);
+    else
+      std::printf("\"extract_only\": false, \"e2e_ms_median\": %.3f, \"e2e_ms_p90\": %.3f, \"fps\": %.2f, "
+                  "\"matches_median\": %.0f, \"sequence\": \"%s\", ",
+                  e2e_median, e2e_p90, fps, matches_median, json_escape(sequence).c_str());
+    std::printf("\"arena_bytes\": %zu, \"scratch_bytes\": %zu, \"peak_rss_kb\": %ld, \"image\": \"%s\", \"layers\": [",
+                g.arena_bytes, extractor.scratch_bytes(), usage.ru_maxrss, json_escape(source).c_str());
+    for (int op = 0; op < g.op_count; ++op) {
+      const GraphOp& o = g.ops[op];
+      std::printf("%s{\"name\": \"%s\", \"kind\": \"%s\", \"kernel\": \"%s\", \"shape\": \"%dx%dx%d\", "
+                  "\"split\": \"%s\", \"ms_median\": %.4f}",
+                  op ? ", " : "", json_escape(o.name).c_str(), o.kind, o.kernel, o.c, o.h, o.w, o.split,
+                  percentile(layer_ms[op], 0.5));
+    }
+    std::printf("]}\n");
   } else {
-    std::printf("xfeat bench: %s, %dx%d frame (network %dx%d), %s, 1 thread, generic kernels\n", source.c_str(),
-                g.frame_w, g.frame_h, g.net_w, g.net_h, arch_name());
-    std::printf("  extract: median %.2f ms, p90 %.2f ms over %d frames (%.1f FPS), %d keypoints\n", median, p90,
-                frames, 1000.0 / median, features.count);
-    std::printf("  arena %zu bytes, peak RSS %ld kB\n", g.arena_bytes, usage.ru_maxrss);
+    std::printf("xfeat bench: %s, %dx%d frame (network %dx%d), %s, %d thread%s\n", source.c_str(), g.frame_w,
+                g.frame_h, g.net_w, g.net_h, arch_name(), extractor.threads(), extractor.threads() == 1 ? "" : "s");
+    std::printf("  kernels:");
+    for (const std::string& k : kernels) std::printf(" %s", k.c_str());
+    std::printf("\n  extract: median %.2f ms, p90 %.2f ms over %d frames (%.1f FPS), %d keypoints; network %.2f ms, "
+                "keypoint selection %.2f ms\n",
+                median, p90, frames, 1000.0 / median, keypoints, network_median, median - network_median);
+    if (!extract_only)
+      std::printf("  end to end (extract, match to previous, track): median %.2f ms, p90 %.2f ms (%.1f FPS), "
+                  "%.0f matches; sequence %s\n",
+                  e2e_median, e2e_p90, fps, matches_median, sequence.c_str());
+    std::printf("  arena %zu bytes, keypoint scratch %zu bytes, peak RSS %ld kB\n", g.arena_bytes,
+                extractor.scratch_bytes(), usage.ru_maxrss);
+    std::printf("  per layer (median ms; split over threads by):\n");
+    for (int op = 0; op < g.op_count; ++op) {
+      const GraphOp& o = g.ops[op];
+      const double t = percentile(layer_ms[op], 0.5);
+      std::printf("    %2d %-20s %-22s %-32s %3dx%3dx%3d %-12s %8.3f %5.1f%%\n", op, o.name, o.kind, o.kernel, o.c,
+                  o.h, o.w, o.split, t, 100.0 * t / median);
+    }
   }
   return 0;
 }

@@ -16,9 +16,9 @@ KernelChoice select_kernel(OpKind kind, Isa isa) {
   using kernels::WeightLayout;
   if (isa == Isa::kNeon) {
     switch (kind) {
-      case OpKind::kConv3x3s1: return {"f32_conv3x3s1p1__neon_8x8", WeightLayout::kOutputBlocked8};
-      case OpKind::kConv3x3s2: return {"f32_conv3x3s2p1__neon_8x8", WeightLayout::kOutputBlocked8};
-      case OpKind::kConv1x1: return {"f32_conv1x1__neon_8x8", WeightLayout::kOutputBlocked8};
+      case OpKind::kConv3x3s1: return {"f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8};
+      case OpKind::kConv3x3s2: return {"f32_conv3x3s2p1__neon_8x12", WeightLayout::kOutputBlocked8};
+      case OpKind::kConv1x1: return {"f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8};
       case OpKind::kSoftmaxHeatmap8: return {"f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw};
       default: break;  // no NEON variant: the generic kernel runs
     }

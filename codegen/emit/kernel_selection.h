@@ -8,9 +8,9 @@
 // frame size, so one packed weight array serves every graph of a build (sparse and dense).
 //
 //   op              generic                            neon
-//   conv3x3s1p1     f32_conv3x3s1p1__generic (OIHW)     f32_conv3x3s1p1__neon_8x8 (kOutputBlocked8)
-//   conv3x3s2p1     f32_conv3x3s2p1__generic (OIHW)     f32_conv3x3s2p1__neon_8x8 (kOutputBlocked8)
-//   conv1x1         f32_conv1x1__generic (OIHW)         f32_conv1x1__neon_8x8 (kOutputBlocked8)
+//   conv3x3s1p1     f32_conv3x3s1p1__generic (OIHW)     f32_conv3x3s1p1__neon_8x12 (kOutputBlocked8)
+//   conv3x3s2p1     f32_conv3x3s2p1__generic (OIHW)     f32_conv3x3s2p1__neon_8x12 (kOutputBlocked8)
+//   conv1x1         f32_conv1x1__generic (OIHW)         f32_conv1x1__neon_8x12 (kOutputBlocked8)
 //   softmax_heatmap8 f32_softmax_heatmap8__generic      f32_softmax_heatmap8__neon_rr2_p5_x4
 //   other ops       f32_<op>__generic                  (generic)
 #pragma once
@@ -33,7 +33,7 @@ const char* isa_name(Isa isa);
 Isa parse_isa(const std::string& name);
 
 struct KernelChoice {
-  std::string function;         // in namespace xfeat::kernels, e.g. "f32_conv1x1__neon_8x8"
+  std::string function;         // in namespace xfeat::kernels, e.g. "f32_conv1x1__neon_8x12"
   kernels::WeightLayout layout;  // of the weights and bias it reads (kOihw for weightless ops)
 };
 

@@ -22,12 +22,15 @@ target_include_directories(xfeat_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 # aarch64 targets; the generated graph calls them when XFEAT_ISA is neon (cmake/GeneratedModel.cmake).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   set(_xfeat_neon_kernels
-    arm/f32_conv1x1__neon_8x8.cc
-    arm/f32_conv3x3s1p1__neon_8x8.cc
-    arm/f32_conv3x3s2p1__neon_8x8.cc
+    arm/f32_conv1x1__neon_8x12.cc
+    arm/f32_conv3x3s1p1__neon_8x12.cc
+    arm/f32_conv3x3s2p1__neon_8x12.cc
     arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc)
   target_sources(xfeat_kernels PRIVATE ${_xfeat_neon_kernels})
-  # GCC 12's pre-allocation scheduler hoists the tile loops' loads until 28 live q registers no
-  # longer fit and the allocator adds moves to the hot loop (67 instructions per 48 fmla, not 61).
-  set_source_files_properties(${_xfeat_neon_kernels} PROPERTIES COMPILE_OPTIONS "-fno-schedule-insns")
+  # GCC 12's pre-allocation scheduler hoists the tile loops' loads until the live q registers no
+  # longer fit and the allocator adds moves to the hot loop (67 instructions per 48 fmla, not 61);
+  # and loop distribution turns the panel's short row copies into memcpy/memset calls, whose
+  # dispatch costs more than the copy (3x the packing instructions).
+  set_source_files_properties(${_xfeat_neon_kernels} PROPERTIES
+    COMPILE_OPTIONS "-fno-schedule-insns;-fno-tree-loop-distribute-patterns")
 endif()

@@ -16,3 +16,6 @@ xfeat_add_test(test_codegen_model SOURCES test_folded_model.cc LIBS xfeat_codege
 xfeat_add_test(test_codegen_cli SOURCES test_codegen_cli.cc LIBS xfeat_codegen_io xfeat_reader_fixtures)
 target_compile_definitions(test_codegen_cli PRIVATE XFEAT_CODEGEN_PATH="$<TARGET_FILE:xfeat-codegen>")
 add_dependencies(test_codegen_cli xfeat-codegen)
+
+# Kernel selection per op and ISA, the weight layouts it implies, and the emitted kernel calls.
+xfeat_add_test(test_codegen_kernel_selection SOURCES test_kernel_selection.cc LIBS xfeat_codegen_lib)

@@ -45,8 +45,8 @@ class NeonConvTester {
   int out_w() const { return reference::conv_out_size(w_, kernel_, stride_); }
 
   std::string kernel_name() const {
-    if (kernel_ == 1) return "f32_conv1x1__neon_8x8";
-    return stride_ == 1 ? "f32_conv3x3s1p1__neon_8x8" : "f32_conv3x3s2p1__neon_8x8";
+    if (kernel_ == 1) return "f32_conv1x1__neon_8x12";
+    return stride_ == 1 ? "f32_conv3x3s1p1__neon_8x12" : "f32_conv3x3s2p1__neon_8x12";
   }
 
   std::string params() const {
@@ -117,11 +117,11 @@ class NeonConvTester {
 
   void run_neon(const float* in, const float* wt, const float* b, float* out) const {
     if (kernel_ == 1) {
-      f32_conv1x1__neon_8x8(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      f32_conv1x1__neon_8x12(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_);
     } else if (stride_ == 1) {
-      f32_conv3x3s1p1__neon_8x8(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      f32_conv3x3s1p1__neon_8x12(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
     } else {
-      f32_conv3x3s2p1__neon_8x8(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      f32_conv3x3s2p1__neon_8x12(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
     }
   }
 

@@ -2,6 +2,8 @@
 // grid, then the naive double reference on odd grids and the XFeat 44x60 cell grid.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -40,8 +42,20 @@ TEST(F32SoftmaxHeatmap8Generic, MatchesReference) {
       ASSERT_TRUE(heat.guards_intact()) << "h=" << h << " w=" << w;
       std::vector<double> ref;
       reference::softmax_heatmap8(h, w, logits.data(), ref);
+      const size_t plane = static_cast<size_t>(h) * w;
       for (size_t i = 0; i < ref.size(); ++i) {
-        ASSERT_NEAR(heat[i], ref[i], 1e-6 * ref[i] + 1e-30) << "h=" << h << " w=" << w << " heat pixel " << i;
+        // exp's argument l - max is rounded to float: relative error |l - max| * 2^-24 in exp,
+        // up to 1.2e-5 for these logits (l - max down to -200), on top of ~1e-6 from exp, the sum
+        // and the division. Which elements come close depends on the sampled logits, and
+        // uniform_real_distribution rounds differently where the compiler fuses its a * b + c
+        // (aarch64), so the bound must hold for any sample, not just x86-64's.
+        const size_t row = i / (static_cast<size_t>(w) * 8), col = i % (static_cast<size_t>(w) * 8);
+        const size_t cell = (row / 8) * w + col / 8, k = (row % 8) * 8 + col % 8;
+        float max_logit = logits[cell];
+        for (int c = 1; c < kLogits; ++c) max_logit = std::max(max_logit, logits[c * plane + cell]);
+        const double arg = std::fabs(static_cast<double>(logits[k * plane + cell]) - max_logit);
+        const double tolerance = (1e-6 + 1.2e-7 * arg) * ref[i] + 1e-30;
+        ASSERT_NEAR(heat[i], ref[i], tolerance) << "h=" << h << " w=" << w << " heat pixel " << i;
       }
     }
   }

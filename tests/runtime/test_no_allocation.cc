@@ -1,6 +1,7 @@
 // extract() must not touch the heap after construction: this binary replaces the global
 // allocation functions (operator new/delete and malloc's family) with counting versions
-// (tests/support/allocation_counter.h) and counts over 20 frames. Expected: 0.
+// (tests/support/allocation_counter.h) and counts over 5 frames at each of 1 to 4 threads.
+// Expected: 0.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -15,26 +16,34 @@ namespace {
 
 using xfeat::testing::AllocationCounter;
 
-TEST(Extractor, NoHeapAllocationPerFrame) {
-  Extractor extractor(model::default_graph());
-  Features features;
-  std::vector<uint8_t> frame(static_cast<size_t>(extractor.frame_width()) * extractor.frame_height());
-  for (size_t i = 0; i < frame.size(); ++i) frame[i] = static_cast<uint8_t>((i * 2654435761u) >> 24);
-
+// At every thread count: the pool's threads are made with the extractor, and a frame only hands
+// them ranges (no task objects, no per-frame buffers). 5 frames per count, 20 in all.
+TEST(Extractor, NoHeapAllocationPerFrameAtAnyThreadCount) {
   // The counter itself is checked first, so a silent interposition failure cannot pass.
   ASSERT_EQ(AllocationCounter::probe(), 2) << "allocation counting does not work in this binary";
 
-  AllocationCounter::start();
-  int keypoints = 0;
-  for (int i = 0; i < 20; ++i) {
-    frame[i] ^= 0xff;  // frames differ, as from a camera
-    Status s = extractor.extract(frame.data(), extractor.frame_width(), features);
-    if (!s) break;
-    keypoints += features.count;
+  for (int threads = 1; threads <= 4; ++threads) {
+    ExtractorOptions options;
+    options.threads = threads;
+    Extractor extractor(model::default_graph(), options);
+    ASSERT_EQ(extractor.threads(), threads);
+    Features features;
+    std::vector<uint8_t> frame(static_cast<size_t>(extractor.frame_width()) * extractor.frame_height());
+    for (size_t i = 0; i < frame.size(); ++i) frame[i] = static_cast<uint8_t>((i * 2654435761u) >> 24);
+
+    AllocationCounter::start();
+    int keypoints = 0;
+    for (int i = 0; i < 5; ++i) {
+      frame[i] ^= 0xff;  // frames differ, as from a camera
+      Status s = extractor.extract(frame.data(), extractor.frame_width(), features);
+      if (!s) break;
+      keypoints += features.count;
+    }
+    AllocationCounter::stop();
+    EXPECT_EQ(AllocationCounter::count(), 0) << "heap allocations during 5 extract() calls on " << threads
+                                             << " threads";
+    EXPECT_GT(keypoints, 0) << threads << " threads";
   }
-  AllocationCounter::stop();
-  EXPECT_EQ(AllocationCounter::count(), 0) << "heap allocations during 20 extract() calls";
-  EXPECT_GT(keypoints, 0);
 }
 
 }  // namespace

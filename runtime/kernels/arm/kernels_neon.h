@@ -23,13 +23,13 @@ namespace xfeat::kernels {
 
 // 3x3 convolution, zero padding 1, bias and clamp fused: 8 output channels x 8 pixels per tile.
 // s1: out is out_c x h x w.  s2: out is out_c x ((h+1)/2) x ((w+1)/2). out must not overlap in.
-void f32_conv3x3s1p1__neon_8x8(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+void f32_conv3x3s1p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
                                const float* bias, float* out, float out_min, float out_max);
-void f32_conv3x3s2p1__neon_8x8(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+void f32_conv3x3s2p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
                                const float* bias, float* out, float out_min, float out_max);
 
 // 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 8 pixels per tile.
-void f32_conv1x1__neon_8x8(int in_c, int pixels, const float* in, int out_c, const float* weights,
+void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, const float* weights,
                            const float* bias, float* out, float out_min, float out_max);
 
 // Keypoint heatmap (see f32_softmax_heatmap8__generic), 4 cells per iteration, exp by a

@@ -1,5 +1,5 @@
 // 3x3 convolution, stride 2, zero padding 1, bias and clamp fused: NEON fp32 (ARMv8.0 AdvSIMD,
-// fmla by lane), 8 output channels x 8 pixels per register tile. Mirrors
+// fmla by lane), 8 output channels x 12 pixels per register tile. Mirrors
 // f32_conv3x3s2p1__generic, the specification; tolerance in kernels_neon.h.
 //
 // Layout: in is in_c x h x w, out is out_c x ((h+1)/2) x ((w+1)/2) (CHW planes); weights and bias
@@ -9,12 +9,13 @@
 // at most kSegmentCols output columns, each of the three input rows of a chunk of input channels
 // is copied into a zero-padded stack panel split by column parity (vld2q deinterleaves): with
 // x0 = 2*xs - 1, E[i] = column x0 + 2i and O[i] = column x0 + 2i + 1. Then the taps of output
-// column xs + i are E[i], O[i], E[i + 1]: contiguous 8-float loads, so the stride-1 tile loop
+// column xs + i are E[i], O[i], E[i + 1]: contiguous loads, so the stride-1 tile loop
 // (neon_conv3x3_panel.h) runs unchanged with tap offsets {0, half, 1}. Chunks after the first
 // reload the partial sums from out; only the last clamps.
-// Tails: a segment's last 1-7 columns run as one 8x4 (up to 4 columns) or 8x8 tile, through a
-// stack tile unless exactly 4, reading panel zeros past the row; a last block with fewer than 8
-// output channels has zero weights and aliased stores (neon_tile_8x8.h).
+// Tails: a segment's last 1-11 columns run as one tile 4, 8 or 12 wide (the narrowest that covers
+// them), through a stack tile unless exactly 4 or 8, reading panel zeros past the row. A last
+// block with fewer than 8 output channels has zero weights and aliased stores (neon_tile_8x8.h);
+// with at most 4 it runs 4-row tiles (4x12, 4x8, 4x4), half the multiply-adds.
 #include <arm_neon.h>
 
 #include <algorithm>
@@ -28,15 +29,14 @@
 namespace xfeat::kernels {
 namespace {
 
-using neon::kTileCols;
 
 // Stack panel: 64 KiB, enough for every XFeat layer in one chunk (the largest, 64 channels at 60
-// columns, needs 49.5 KiB), so no tile reloads partial sums there. It exceeds the A53's 32 KiB L1,
+// columns, needs 46.5 KiB), so no tile reloads partial sums there. It exceeds the A53's 32 KiB L1,
 // but each tile reads it as 3 * in_c short sequential runs, and the block's weights stay in L1.
 constexpr int kPanelFloats = 16384;
 // Output columns per segment: a panel row is 2 * (kSegmentCols + 1) floats, so even one segment
-// leaves room for 42 input channels per chunk.
-constexpr int kSegmentCols = 64;
+// leaves room for 44 input channels per chunk.
+constexpr int kSegmentCols = 60;  // a multiple of the 12-column tile
 
 // even[i] = input column x0 + 2i, odd[i] = column x0 + 2i + 1 of `src` for i < half, zero outside
 // 0..w-1; src == nullptr is a padding row.
@@ -65,7 +65,7 @@ void pack_row(const float* src, int w, int x0, int half, float* even, float* odd
 
 }  // namespace
 
-void f32_conv3x3s2p1__neon_8x8(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+void f32_conv3x3s2p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
                                const float* bias, float* out, float out_min, float out_max) {
   assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
@@ -83,8 +83,7 @@ void f32_conv3x3s2p1__neon_8x8(int in_c, int h, int w, const float* in, int out_
   for (int y = 0; y < out_h; ++y) {
     for (int xs = 0; xs < out_w; xs += kSegmentCols) {
       const int cols = std::min(kSegmentCols, out_w - xs);
-      const int tiles = (cols + kTileCols - 1) / kTileCols;
-      const int half = tiles * kTileCols + 1;  // the last tile's kx = 2 tap reads E one past its 8 columns
+      const int half = neon::panel_tile_cols(cols) + 1;  // the last tile's kx = 2 tap reads E one column on
       const int span = 2 * half;               // E then O
       // Balanced chunks: as few as fit the panel, equal in size.
       const int max_chunk = kPanelFloats / (3 * span);
@@ -118,7 +117,7 @@ void f32_conv3x3s2p1__neon_8x8(int in_c, int h, int w, const float* in, int out_
         p.last = ic0 + n_ic == in_c;
         p.out_min = out_min;
         p.out_max = out_max;
-        neon::conv3x3_panel_tiles_8x8(p);
+        neon::conv3x3_panel_tiles(p);
       }
     }
   }

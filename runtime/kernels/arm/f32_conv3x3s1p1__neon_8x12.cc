@@ -1,5 +1,5 @@
 // 3x3 convolution, stride 1, zero padding 1, bias and clamp fused: NEON fp32 (ARMv8.0 AdvSIMD,
-// fmla by lane), 8 output channels x 8 pixels per register tile. Mirrors
+// fmla by lane), 8 output channels x 12 pixels per register tile. Mirrors
 // f32_conv3x3s1p1__generic, the specification; tolerance in kernels_neon.h.
 //
 // Layout: in is in_c x h x w, out is out_c x h x w (CHW planes); weights and bias packed
@@ -8,13 +8,15 @@
 // Per output row y and segment of at most kSegmentCols output columns, the three input rows
 // y-1..y+1 of a chunk of input channels are copied into a zero-padded stack panel (row i of the
 // panel holds input columns xs-1 .. xs-1+span-1, zeros outside the image), so every tile reads its
-// 9 taps without border tests: tap kx of tile t is panel row + t*8 + kx. Each 8x8 tile then
-// accumulates over the chunk's channels and 9 taps in registers (neon_conv3x3_panel.h: per tap one
-// weight load, one input load, 16 fmla). Chunks after the first reload the partial sums from out;
-// only the last clamps. The copy is ~1/(3 * out_c) of the multiply-adds.
-// Tails: a segment's last 1-7 columns run as one 8x4 (up to 4 columns) or 8x8 tile, through a
-// stack tile unless exactly 4, reading panel zeros past the row; a last block with fewer than 8
-// output channels has zero weights and aliased stores (neon_tile_8x8.h).
+// 9 taps without border tests: tap kx of the tile at column x is panel row + x + kx. Each tile then
+// accumulates over the chunk's channels and 9 taps in 24 q registers (neon_conv3x3_panel.h: per
+// tap one 8-float weight load, three 4-float input loads, 24 fmla by lane). Chunks after the
+// first reload the partial sums from out; only the last clamps. The copy is ~1/(3 * out_c) of the
+// multiply-adds.
+// Tails: a segment's last 1-11 columns run as one tile 4, 8 or 12 wide (the narrowest that covers
+// them), through a stack tile unless exactly 4 or 8, reading panel zeros past the row. A last
+// block with fewer than 8 output channels has zero weights and aliased stores (neon_tile_8x8.h);
+// with at most 4 it runs 4-row tiles (4x12, 4x8, 4x4), half the multiply-adds.
 #include <arm_neon.h>
 
 #include <algorithm>
@@ -28,15 +30,14 @@
 namespace xfeat::kernels {
 namespace {
 
-using neon::kTileCols;
 
 // Stack panel: 64 KiB, enough for every XFeat layer in one chunk (the largest, 64 channels at 60
-// columns, needs 49.5 KiB), so no tile reloads partial sums there. It exceeds the A53's 32 KiB L1,
+// columns, needs 46.5 KiB), so no tile reloads partial sums there. It exceeds the A53's 32 KiB L1,
 // but each tile reads it as 3 * in_c short sequential runs, and the block's weights stay in L1.
 constexpr int kPanelFloats = 16384;
-// Output columns per segment: a panel row is at most kSegmentCols + 8 floats, so even one segment
-// leaves room for 42 input channels per chunk.
-constexpr int kSegmentCols = 128;
+// Output columns per segment: a panel row is at most kSegmentCols + 2 floats, so even one segment
+// leaves room for 44 input channels per chunk.
+constexpr int kSegmentCols = 120;  // a multiple of the 12-column tile
 
 // dst[i] = input column x0 + i of `src` for i < span, zero outside 0..w-1; src == nullptr is a
 // padding row.
@@ -58,7 +59,7 @@ void pack_row(const float* src, int w, int x0, int span, float* dst) {
 
 }  // namespace
 
-void f32_conv3x3s1p1__neon_8x8(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+void f32_conv3x3s1p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
                                const float* bias, float* out, float out_min, float out_max) {
   assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
@@ -73,8 +74,7 @@ void f32_conv3x3s1p1__neon_8x8(int in_c, int h, int w, const float* in, int out_
   for (int y = 0; y < h; ++y) {
     for (int xs = 0; xs < w; xs += kSegmentCols) {
       const int cols = std::min(kSegmentCols, w - xs);
-      const int tiles = (cols + kTileCols - 1) / kTileCols;
-      const int span = tiles * kTileCols + 2;  // the last tile's kx = 2 tap reads 2 past its 8 columns
+      const int span = neon::panel_tile_cols(cols) + 2;  // the last tile's kx = 2 tap reads 2 columns on
       // Balanced chunks: as few as fit the panel, equal in size.
       const int max_chunk = kPanelFloats / (3 * span);
       assert(max_chunk >= 1);
@@ -106,7 +106,7 @@ void f32_conv3x3s1p1__neon_8x8(int in_c, int h, int w, const float* in, int out_
         p.last = ic0 + n_ic == in_c;
         p.out_min = out_min;
         p.out_max = out_max;
-        neon::conv3x3_panel_tiles_8x8(p);
+        neon::conv3x3_panel_tiles(p);
       }
     }
   }

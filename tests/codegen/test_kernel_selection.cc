@@ -1,0 +1,127 @@
+// Kernel selection (codegen/emit/kernel_selection.h) and the packing that follows it: every op on
+// both ISAs (NEON variants where they exist, the generic kernel otherwise), the weight layout of
+// every backbone layer, the packed values against weight_layout.h's formula, and the generated
+// graph naming the selected kernels and including the NEON header only for neon.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "codegen/codegen_error.h"
+#include "codegen/emit/cpp_emitter.h"
+#include "codegen/emit/kernel_selection.h"
+#include "codegen/emit/weight_packer.h"
+#include "codegen/graph/graph.h"
+#include "codegen/model/folded_model.h"
+#include "codegen/planner/plan_graph.h"
+
+namespace xfeat::codegen {
+namespace {
+
+using kernels::WeightLayout;
+
+constexpr OpKind kAllKinds[] = {OpKind::kU8ToF32,        OpKind::kResizeBilinear, OpKind::kResizeBilinearScaled,
+                                OpKind::kInstanceNorm,   OpKind::kConv3x3s1,      OpKind::kConv3x3s2,
+                                OpKind::kConv1x1,        OpKind::kAvgPool4,       OpKind::kAdd,
+                                OpKind::kSigmoid,        OpKind::kSpaceToDepth8,  OpKind::kSoftmaxHeatmap8,
+                                OpKind::kL2NormChannels};
+
+std::string generic_name(OpKind kind) {
+  return (kind == OpKind::kU8ToF32 ? "" : "f32_") + std::string(op_name(kind)) + "__generic";
+}
+
+TEST(KernelSelection, GenericIsaRunsTheSpecificationKernels) {
+  for (OpKind kind : kAllKinds) {
+    const KernelChoice c = select_kernel(kind, Isa::kGeneric);
+    EXPECT_EQ(c.function, generic_name(kind)) << op_name(kind);
+    EXPECT_EQ(c.layout, WeightLayout::kOihw) << op_name(kind);
+  }
+}
+
+TEST(KernelSelection, NeonVariantsOrTheGenericFallback) {
+  EXPECT_EQ(select_kernel(OpKind::kConv3x3s1, Isa::kNeon).function, "f32_conv3x3s1p1__neon_8x12");
+  EXPECT_EQ(select_kernel(OpKind::kConv3x3s2, Isa::kNeon).function, "f32_conv3x3s2p1__neon_8x12");
+  EXPECT_EQ(select_kernel(OpKind::kConv1x1, Isa::kNeon).function, "f32_conv1x1__neon_8x12");
+  EXPECT_EQ(select_kernel(OpKind::kSoftmaxHeatmap8, Isa::kNeon).function, "f32_softmax_heatmap8__neon_rr2_p5_x4");
+  for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1})
+    EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
+  for (OpKind kind : {OpKind::kU8ToF32, OpKind::kResizeBilinear, OpKind::kResizeBilinearScaled, OpKind::kInstanceNorm,
+                      OpKind::kAvgPool4, OpKind::kAdd, OpKind::kSigmoid, OpKind::kSpaceToDepth8,
+                      OpKind::kL2NormChannels}) {
+    EXPECT_EQ(select_kernel(kind, Isa::kNeon).function, generic_name(kind)) << op_name(kind);
+    EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOihw) << op_name(kind);
+  }
+}
+
+TEST(KernelSelection, IsaNames) {
+  EXPECT_EQ(parse_isa("generic"), Isa::kGeneric);
+  EXPECT_EQ(parse_isa("neon"), Isa::kNeon);
+  EXPECT_STREQ(isa_name(Isa::kNeon), "neon");
+  EXPECT_STREQ(isa_name(Isa::kGeneric), "generic");
+  EXPECT_THROW(parse_isa("sse"), CodegenError);
+  EXPECT_THROW(parse_isa("NEON"), CodegenError);
+}
+
+// Backbone weights with distinct values: weight i of a layer is i + 1, bias o is -(o + 1).
+FoldedModel numbered_model() {
+  FoldedModel m;
+  for (const LayerSpec& spec : backbone_layers()) {
+    FoldedLayer l;
+    l.spec = spec;
+    l.weight.resize(static_cast<size_t>(spec.out_c) * spec.in_c * spec.kernel * spec.kernel);
+    for (size_t i = 0; i < l.weight.size(); ++i) l.weight[i] = static_cast<float>(i + 1);
+    for (int o = 0; o < spec.out_c; ++o) l.bias.push_back(static_cast<float>(-(o + 1)));
+    m.backbone.push_back(l);
+  }
+  return m;
+}
+
+TEST(KernelSelection, PackedWeightsFollowTheSelectedLayout) {
+  const FoldedModel model = numbered_model();
+  const PackedWeights generic = pack_backbone(model, Isa::kGeneric);
+  const PackedWeights neon = pack_backbone(model, Isa::kNeon);
+  EXPECT_EQ(generic.isa, Isa::kGeneric);
+  EXPECT_EQ(neon.isa, Isa::kNeon);
+  for (const FoldedLayer& layer : model.backbone) {
+    const LayerSpec& s = layer.spec;
+    const int taps = s.kernel * s.kernel;
+    SCOPED_TRACE(s.name);
+    const auto& g = generic.layers.at(s.name);
+    for (size_t i = 0; i < layer.weight.size(); ++i) ASSERT_EQ(generic.data[g.weight_offset + i], layer.weight[i]);
+    for (int o = 0; o < s.out_c; ++o) ASSERT_EQ(generic.data[g.bias_offset + o], layer.bias[o]);
+    // neon: [ceil(out_c / 8)][in_c][taps][8], zeros past out_c, bias padded to a multiple of 8.
+    const auto& n = neon.layers.at(s.name);
+    const int padded = (s.out_c + 7) / 8 * 8;
+    for (int oc = 0; oc < padded; ++oc) {
+      ASSERT_EQ(neon.data[n.bias_offset + oc], oc < s.out_c ? layer.bias[oc] : 0.0f) << "bias " << oc;
+      for (int ic = 0; ic < s.in_c; ++ic) {
+        for (int t = 0; t < taps; ++t) {
+          const size_t packed = ((static_cast<size_t>(oc / 8) * s.in_c + ic) * taps + t) * 8 + oc % 8;
+          const float expected = oc < s.out_c ? layer.weight[(static_cast<size_t>(oc) * s.in_c + ic) * taps + t] : 0.0f;
+          ASSERT_EQ(neon.data[n.weight_offset + packed], expected) << "oc " << oc << " ic " << ic << " tap " << t;
+        }
+      }
+    }
+    EXPECT_EQ(n.weight_offset % 16, 0u);  // 64-byte aligned, as the packer promises
+  }
+}
+
+TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
+  const FoldedModel model = numbered_model();
+  PlannedGraph planned;
+  planned.graph = build_xfeat_graph(480, 360);
+  planned.arena_bytes = plan_graph_arena(&planned.graph, kArenaAlignment);
+  const std::string generic = emit_graph_cc(planned, pack_backbone(model, Isa::kGeneric), "test");
+  const std::string neon = emit_graph_cc(planned, pack_backbone(model, Isa::kNeon), "test");
+  EXPECT_EQ(generic.find("__neon"), std::string::npos);
+  EXPECT_EQ(generic.find("runtime/kernels/arm/kernels_neon.h"), std::string::npos);
+  EXPECT_NE(generic.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
+  EXPECT_NE(neon.find("#include \"runtime/kernels/arm/kernels_neon.h\""), std::string::npos);
+  for (const char* call : {"kernels::f32_conv3x3s1p1__neon_8x12(", "kernels::f32_conv3x3s2p1__neon_8x12(",
+                           "kernels::f32_conv1x1__neon_8x12(", "kernels::f32_softmax_heatmap8__neon_rr2_p5_x4(",
+                           "kernels::f32_instance_norm__generic("})
+    EXPECT_NE(neon.find(call), std::string::npos) << call;
+  EXPECT_EQ(neon.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
+}
+
+}  // namespace
+}  // namespace xfeat::codegen
