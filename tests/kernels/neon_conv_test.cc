@@ -1,9 +1,10 @@
 // The NEON convolution kernels against the generic ones (the specification), aarch64 only: every
 // tail of the register tiles (output channels % 8; output columns % 12 of the 3x3 kernels, each
-// tail tile 8x4 / 8x8 / 8x12, exact or through the stack tile; pixels % 8 of the 1x1 GEMM and its
-// n & 4 / n & 1 tails), odd heights, rows wider than one packed segment, more input channels than
-// one panel chunk, each clamp mode, and every convolution of XFeat at its real shape. Tolerance
-// and parameters on failure: neon_conv_tester.h.
+// tail tile 4, 8 or 12 wide, exact or through the stack tile, and the 4-row tiles of a block with
+// at most 4 valid channels; pixels % 12 of the 1x1 GEMM and its 8x8 / 8x4 / 8x1 tails), odd
+// heights, rows wider than one packed segment, more input channels than one panel chunk, each
+// clamp mode, and every convolution of XFeat at its real shape. Tolerance and parameters on
+// failure: neon_conv_tester.h.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -67,9 +68,9 @@ TEST(F32Conv3x3Neon8x12, FusedClamp) {
   }
 }
 
-TEST(F32Conv1x1Neon8x8, AllTileTails) {
-  // pixels % 8 = 0..7, below and above one chunk of 64.
-  for (int pixels : {1, 2, 3, 4, 5, 7, 8, 9, 12, 15, 16, 17, 63, 64, 65, 100, 165, 203}) {
+TEST(F32Conv1x1Neon8x12, AllTileTails) {
+  // pixels % 12 = 0..11, below and above one chunk of 96.
+  for (int pixels : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 16, 17, 22, 23, 95, 96, 97, 100, 165, 203}) {
     for (const auto& c : {std::pair{1, 1}, std::pair{1, 24}, std::pair{2, 7}, std::pair{3, 9}, std::pair{64, 1},
                           std::pair{64, 65}, std::pair{65, 16}, std::pair{128, 64}, std::pair{5, 3}}) {
       NeonConvTester().kernel_size(1).in_c(c.first).out_c(c.second).h(1).w(pixels).Test();
@@ -78,7 +79,7 @@ TEST(F32Conv1x1Neon8x8, AllTileTails) {
   }
 }
 
-TEST(F32Conv1x1Neon8x8, FusedClamp) {
+TEST(F32Conv1x1Neon8x12, FusedClamp) {
   NeonConvTester().kernel_size(1).in_c(9).out_c(13).h(3).w(29).relu().Test();
   NeonConvTester().kernel_size(1).in_c(9).out_c(13).h(3).w(29).clamp(-0.5f, 0.75f).Test();
 }

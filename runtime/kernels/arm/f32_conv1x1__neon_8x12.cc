@@ -16,7 +16,7 @@
 // Tails: pixels past the last multiple of 12 run as one 8x8 tile (8-11 left), one 8x4 tile (4-7
 // left) and then 8x1 tiles (a broadcast pixel times the two weight vectors), so no load reads past
 // a row; a last block with fewer than 8 output channels has zero weights and aliased stores
-// (neon_tile_8x8.h).
+// (neon_tile.h).
 #include <arm_neon.h>
 
 #include <algorithm>
@@ -24,7 +24,7 @@
 #include <cstddef>
 
 #include "runtime/kernels/arm/kernels_neon.h"
-#include "runtime/kernels/arm/neon_tile_8x8.h"
+#include "runtime/kernels/arm/neon_tile.h"
 
 namespace xfeat::kernels {
 namespace {

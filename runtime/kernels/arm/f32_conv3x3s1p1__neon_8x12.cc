@@ -15,7 +15,7 @@
 // multiply-adds.
 // Tails: a segment's last 1-11 columns run as one tile 4, 8 or 12 wide (the narrowest that covers
 // them), through a stack tile unless exactly 4 or 8, reading panel zeros past the row. A last
-// block with fewer than 8 output channels has zero weights and aliased stores (neon_tile_8x8.h);
+// block with fewer than 8 output channels has zero weights and aliased stores (neon_tile.h);
 // with at most 4 it runs 4-row tiles (4x12, 4x8, 4x4), half the multiply-adds.
 #include <arm_neon.h>
 

@@ -12,25 +12,30 @@
 //   convolutions: |neon - generic| <= 4 * FLT_EPSILON * sqrt(K) * (|bias| + sum |w * x|), K the
 //     reduction length (in_c * 9 or in_c) plus one for the bias; the bound each of them keeps
 //     against exact arithmetic (2 * eps * sqrt(K) * magnitude, the generic test's), twice.
-//   softmax_heatmap8: exp is a degree-5 polynomial (<= 2 ulp against std::exp), so each
-//     probability is within 1e-6 relative of the generic one, and logits more than 87.3 below
-//     the cell's maximum give exactly 0 where the generic kernel gives a value below 1.2e-38.
+//   softmax_heatmap8: exp is a degree-5 polynomial, within 2 ulp of the exact exp on [-87.3, 0]
+//     (1.97 measured; std::exp: 0.5), and 1/sum is multiplied instead of dividing, so each
+//     probability is within 1e-6 relative of the generic one (tested: 1e-6 * p + FLT_MIN); logits
+//     more than 87.3 below the cell's maximum give exactly 0 where the generic kernel gives a value
+//     below FLT_MIN (1.2e-38).
+//   The matcher's f32_similarity_tile__neon_4x16 (runtime/match/arm/): the convolution bound
+//     with K = 64 and no bias.
 #pragma once
 
 #include <cstddef>
 
 namespace xfeat::kernels {
 
-// 3x3 convolution, zero padding 1, bias and clamp fused: 8 output channels x 8 pixels per tile.
+// 3x3 convolution, zero padding 1, bias and clamp fused: 8 output channels x 12 pixels per tile.
 // s1: out is out_c x h x w.  s2: out is out_c x ((h+1)/2) x ((w+1)/2). out must not overlap in.
+// Stack: a 64 KiB panel (a thread running them needs that much stack).
 void f32_conv3x3s1p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                               const float* bias, float* out, float out_min, float out_max);
+                                const float* bias, float* out, float out_min, float out_max);
 void f32_conv3x3s2p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                               const float* bias, float* out, float out_min, float out_max);
+                                const float* bias, float* out, float out_min, float out_max);
 
-// 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 8 pixels per tile.
+// 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 12 pixels per tile.
 void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                           const float* bias, float* out, float out_min, float out_max);
+                            const float* bias, float* out, float out_min, float out_max);
 
 // Keypoint heatmap (see f32_softmax_heatmap8__generic), 4 cells per iteration, exp by a
 // 2-step range reduction and a degree-5 polynomial.

@@ -19,7 +19,7 @@
 #include <cassert>
 #include <cstddef>
 
-#include "runtime/kernels/arm/neon_tile_8x8.h"
+#include "runtime/kernels/arm/neon_tile.h"
 
 namespace xfeat::kernels::neon {
 

@@ -1,7 +1,7 @@
-// The 8x8 fp32 register tile shared by the NEON convolution kernels (f32_conv*__neon_8x8.cc):
-// 8 output channels (rows, one per packed weight lane: WeightLayout::kOutputBlocked8) x 8 pixels
-// (columns), 16 q registers vacc<row>x0123 / vacc<row>x4567. Internal to runtime/kernels/arm/;
-// aarch64 only.
+// What the register tiles of the NEON convolution kernels (f32_conv*__neon_8x12.cc) share: 8
+// output channels per tile (rows, one per packed weight lane: WeightLayout::kOutputBlocked8) in
+// accumulators vacc<row>x0123 / x4567 / x89AB (columns), the aliasing of rows past out_c, and the
+// fused clamp. Internal to runtime/kernels/arm/; aarch64 only.
 #pragma once
 
 #include <arm_neon.h>
@@ -11,7 +11,7 @@
 namespace xfeat::kernels::neon {
 
 constexpr int kTileRows = 8;  // MR: output channels per tile = WeightLayout::kOutputBlocked8's block
-constexpr int kTileCols = 8;  // NR: pixels per tile
+constexpr int kTileCols = 8;  // pixels of the 8x8 tail tiles (the main tiles are 12 wide)
 
 // Output row pointer of tile row j when only `valid` (1..8) rows of the block exist: rows past the
 // last valid one alias it (XNNPACK's c1 = c0), so the store sequence has no branch per row. Their
