@@ -16,6 +16,7 @@ packages=(
   libonnx-dev libprotobuf-dev protobuf-compiler   # codegen: ONNX exports
   libstb-dev                        # PGM/PNG/JPEG reading and PNG writing
   libeigen3-dev                     # geometry (matching and tracking)
+  libcamera-dev                     # libcamera frame source (Raspberry Pi camera modules)
   python3 python3-numpy             # test fixtures and the evaluation scripts
 )
 reference=(python3-torch python3-opencv)
