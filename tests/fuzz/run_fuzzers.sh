@@ -4,7 +4,7 @@
 #
 #   tests/fuzz/run_fuzzers.sh [SECONDS [BUILD_DIR]]
 #
-# SECONDS defaults to 60; BUILD_DIR to ${TMPDIR:-/tmp}/xfeat-fuzz-build (kept between runs).
+# SECONDS defaults to 60; BUILD_DIR to build-fuzz in the checkout (kept between runs).
 # Exits non-zero if a fuzzer finds a crash, leak or timeout; reproducers are kept in
 # BUILD_DIR/fuzz-artifacts/ and replay with `BUILD_DIR/bin/fuzz_<reader> <file>`.
 # XFEAT_SHARED / XFEAT_WEIGHTS in the environment are passed to the configure step.
@@ -12,7 +12,11 @@ set -euo pipefail
 
 seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${2:-${TMPDIR:-/tmp}/xfeat-fuzz-build}"
+build="${2:-$root/build-fuzz}"
+# A build directory configured from another checkout cannot be reused: start it afresh.
+if [[ -f "$build/CMakeCache.txt" ]] && ! grep -qxF "CMAKE_HOME_DIRECTORY:INTERNAL=$root" "$build/CMakeCache.txt"; then
+  rm -rf "$build"
+fi
 # Inputs beyond 64 KiB only slow the search: every reader path is reachable with small files.
 max_len=65536
 
