@@ -64,13 +64,13 @@ inline void avgpool(int c, int h, int w, int k, const float* in, std::vector<dou
       }
 }
 
-// align_corners=False bilinear in exact arithmetic, with ATen's source rule (scale rounded to float).
-inline void resize_bilinear(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
-                            std::vector<double>& out) {
-  auto source = [](int dst, int in_size, int out_size, int& i0, int& i1, double& l1) {
-    const double scale = static_cast<float>(in_size) / static_cast<float>(out_size);
-    const double src = std::max(scale * (dst + 0.5) - 0.5, 0.0);
-    i0 = static_cast<int>(std::floor(src));
+// align_corners=False bilinear in exact arithmetic, source = ratio * (dst + 0.5) - 0.5 clamped to
+// [0, in - 1]; ratio is in/out for an output size, 1/scale_factor for F.interpolate(scale_factor=).
+inline void resize_bilinear_with_ratio(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
+                                       double ratio_y, double ratio_x, std::vector<double>& out) {
+  auto source = [](int dst, int in_size, double ratio, int& i0, int& i1, double& l1) {
+    const double src = std::max(ratio * (dst + 0.5) - 0.5, 0.0);
+    i0 = std::min(static_cast<int>(std::floor(src)), in_size - 1);
     i1 = std::min(i0 + 1, in_size - 1);
     l1 = src - i0;
   };
@@ -80,14 +80,21 @@ inline void resize_bilinear(int c, int in_h, int in_w, const float* in, int out_
       for (int x = 0; x < out_w; ++x) {
         int y0, y1, x0, x1;
         double ly, lx;
-        source(y, in_h, out_h, y0, y1, ly);
-        source(x, in_w, out_w, x0, x1, lx);
+        source(y, in_h, ratio_y, y0, y1, ly);
+        source(x, in_w, ratio_x, x0, x1, lx);
         auto at = [&](int yy, int xx) {
           return static_cast<double>(in[(static_cast<size_t>(ch) * in_h + yy) * in_w + xx]);
         };
         out[(static_cast<size_t>(ch) * out_h + y) * out_w + x] =
             (1 - ly) * ((1 - lx) * at(y0, x0) + lx * at(y0, x1)) + ly * ((1 - lx) * at(y1, x0) + lx * at(y1, x1));
       }
+}
+
+// The output-size form, with ATen's source rule (scale rounded to float).
+inline void resize_bilinear(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
+                            std::vector<double>& out) {
+  resize_bilinear_with_ratio(c, in_h, in_w, in, out_h, out_w, static_cast<float>(in_h) / static_cast<float>(out_h),
+                             static_cast<float>(in_w) / static_cast<float>(out_w), out);
 }
 
 inline void instance_norm(int c, int pixels, const float* in, double eps, std::vector<double>& out) {

@@ -12,6 +12,7 @@
 
 #include "runtime/kernels/generic/kernels.h"
 #include "tests/kernels/kernel_test_data.h"
+#include "tests/kernels/naive_reference.h"
 #include "tests/kernels/torch_expected_star.h"
 
 namespace xfeat::kernels {
@@ -51,30 +52,6 @@ TEST(F32ResizeBilinearScaledGeneric, MatchesTorchScaleFactor) {
   expect_matches_torch(2, 5, 7, 1.3, torch_expected::kResizeScaled2x5x7By1_3);
 }
 
-// align_corners=False bilinear at ratio r in exact arithmetic: src = max(r (dst + 0.5) - 0.5, 0),
-// both taps clamped to the last row/column.
-void reference_resize(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float ratio_y, float ratio_x,
-                      std::vector<double>& out) {
-  auto source = [](int dst, int in_size, double ratio, int& i0, int& i1, double& l1) {
-    const double src = std::max(ratio * (dst + 0.5) - 0.5, 0.0);
-    i0 = std::min(static_cast<int>(std::floor(src)), in_size - 1);
-    i1 = std::min(i0 + 1, in_size - 1);
-    l1 = src - i0;
-  };
-  out.assign(static_cast<size_t>(c) * out_h * out_w, 0.0);
-  for (int ch = 0; ch < c; ++ch)
-    for (int y = 0; y < out_h; ++y)
-      for (int x = 0; x < out_w; ++x) {
-        int y0, y1, x0, x1;
-        double ly, lx;
-        source(y, in_h, ratio_y, y0, y1, ly);
-        source(x, in_w, ratio_x, x0, x1, lx);
-        auto at = [&](int yy, int xx) { return double(in[(static_cast<size_t>(ch) * in_h + yy) * in_w + xx]); };
-        out[(static_cast<size_t>(ch) * out_h + y) * out_w + x] =
-            (1 - ly) * ((1 - lx) * at(y0, x0) + lx * at(y0, x1)) + ly * ((1 - lx) * at(y1, x0) + lx * at(y1, x1));
-      }
-}
-
 void expect_matches_reference(int c, int in_h, int in_w, double scale) {
   const int out_h = scaled_size(in_h, scale), out_w = scaled_size(in_w, scale);
   std::mt19937 rng(kSeed);
@@ -85,7 +62,7 @@ void expect_matches_reference(int c, int in_h, int in_w, double scale) {
                                       out.data());
   ASSERT_TRUE(out.guards_intact()) << shape(c, in_h, in_w, scale);
   std::vector<double> ref;
-  reference_resize(c, in_h, in_w, in.data(), out_h, out_w, ratio_of(scale), ratio_of(scale), ref);
+  reference::resize_bilinear_with_ratio(c, in_h, in_w, in.data(), out_h, out_w, ratio_of(scale), ratio_of(scale), ref);
   for (size_t i = 0; i < ref.size(); ++i)
     ASSERT_NEAR(out[i], ref[i], 1e-6) << shape(c, in_h, in_w, scale) << " at " << i;
 }
