@@ -8,8 +8,9 @@ namespace {
 
 // Waits first spin this many times on the atomic before sleeping on the condition variable:
 // ops of the graph follow each other within microseconds, and a futex wake-up costs tens of
-// microseconds on a Cortex-A53, per op. A few microseconds of spinning, then sleep, so idle
-// pool threads (between frames, or when the machine is oversubscribed) do not burn a core.
+// microseconds on a Cortex-A53, per op. A bounded spin (a few microseconds on an A53, whose
+// `yield` is about a cycle; up to ~40 us with x86's `pause`), then sleep, so idle pool threads
+// (between frames, or when the machine is oversubscribed) do not burn a core.
 constexpr int kSpinIterations = 2000;
 
 inline void cpu_relax() {

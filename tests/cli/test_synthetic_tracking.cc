@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tests/cli/stream_frames.h"
+#include "tests/support/emulation.h"
 #include "tests/support/run_command.h"
 #include "tests/support/shared_data.h"
 
@@ -22,7 +23,10 @@ using ::xfeat::testing::StreamFrame;
 
 const std::string kXfeat = XFEAT_CLI_PATH;
 const std::string kScript = std::string(XFEAT_SOURCE_DIR) + "/scripts/make_synthetic_sequence.py";
-constexpr int kFrames = 16;
+// 16 frames; 10 under emulation (tests/support/emulation.h), where each takes seconds: the checks
+// are per frame, or scale with the count (the oldest track). The mean track length grows with
+// the sequence (3.93 frames at 16, 3.40 at 10, 3.09 at 8 on x86-64), so 10 keeps its bound of 3.
+const int kFrames = testing::frames_for_run(16, 10);
 
 // The system python first (Debian's python3-numpy), then whatever python3 is on PATH.
 std::string python_with_numpy() {

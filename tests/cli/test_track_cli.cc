@@ -32,6 +32,7 @@
 #include "platform/io/image_file.h"
 #include "platform/io/npy.h"
 #include "tests/cli/stream_frames.h"
+#include "tests/support/emulation.h"
 #include "tests/support/run_command.h"
 #include "tests/support/shared_data.h"
 
@@ -52,7 +53,11 @@ using Clock = std::chrono::steady_clock;
 
 const std::string kXfeat = XFEAT_CLI_PATH;
 constexpr char kTum[] = "data/tum_fr2_desk";
-constexpr int kTumFrames = 20;
+// The TUM sequence has 20 frames. Under emulation (a cross build's tests under qemu, where a frame
+// takes seconds; tests/support/emulation.h) the runs of the sequence stop after its first 4:
+// every check below is per frame or scales with the number of frames.
+constexpr int kTumSequenceFrames = 20;
+const int kTumFrames = testing::frames_for_run(kTumSequenceFrames, 4);
 constexpr float kTumWidth = 640, kTumHeight = 480;
 // JSONL coordinates have 3 decimals: a value and its copy agree within half of 0.001, plus the
 // float32 the parser reads them into.
@@ -78,9 +83,10 @@ TrackRun run_track(const std::string& dir, const std::string& extra, bool binary
 
 // The full TUM sequence in each format, run once for all the tests that read it.
 const TrackRun& tum_run(bool binary) {
-  static const TrackRun jsonl = run_track(testing::shared_root() + "/" + kTum, "");
+  const std::string frames = "--max-frames " + std::to_string(kTumFrames);  // all 20, but under emulation
+  static const TrackRun jsonl = run_track(testing::shared_root() + "/" + kTum, frames);
   if (!binary) return jsonl;
-  static const TrackRun bin = run_track(testing::shared_root() + "/" + kTum, "--format bin", true);
+  static const TrackRun bin = run_track(testing::shared_root() + "/" + kTum, frames + " --format bin", true);
   return bin;
 }
 
@@ -149,10 +155,12 @@ TEST(TrackCli, TumStreamKeepsTheTrackerInvariants) {
     max_id = frame_max_id;
     previous = std::move(current);
   }
-  EXPECT_GT(continued, 10000) << "tracks do continue across frames";
+  // Over 10000 in the 19 matched frames of the whole sequence, the same share of fewer frames.
+  EXPECT_GT(continued, 10000 * (kTumFrames - 1) / (kTumSequenceFrames - 1)) << "tracks do continue across frames";
   EXPECT_GT(started, 1000);
   EXPECT_EQ(non_inliers, 0) << "without --verify every match is flagged an inlier";
-  EXPECT_NE(run.result.err.find("20 frames"), std::string::npos) << "the summary: " << run.result.err;
+  EXPECT_NE(run.result.err.find(std::to_string(kTumFrames) + " frames"), std::string::npos)
+      << "the summary: " << run.result.err;
 }
 
 TEST(TrackCli, BinaryStreamCarriesTheSameFramesAsJsonl) {
@@ -185,7 +193,7 @@ TEST(TrackCli, BinaryStreamCarriesTheSameFramesAsJsonl) {
 TEST(TrackCli, ReferenceFrameModeReportsHomographiesAndFixedReferencePoints) {
   XFEAT_REQUIRE_SHARED(dir, kTum);
   XFEAT_REQUIRE_SHARED(first, "data/tum_fr2_desk/1311868169.163498.png");
-  constexpr int kFrames = 10;
+  const int kFrames = testing::frames_for_run(10, 4);
   const TrackRun run = run_track(dir, "--reference-frame 0 --max-frames " + std::to_string(kFrames));
   ASSERT_RUN_OK(run);
   ASSERT_EQ(run.frames.size(), static_cast<size_t>(kFrames));
@@ -232,9 +240,10 @@ TEST(TrackCli, ReferenceFrameModeReportsHomographiesAndFixedReferencePoints) {
 
 void expect_some_inliers(const std::string& model) {
   XFEAT_REQUIRE_SHARED(dir, kTum);
-  const TrackRun run = run_track(dir, "--verify " + model + " --max-frames 5");
+  const int frames = testing::frames_for_run(5, 3);  // frame 0 has no matches: 4 (2) matched frames
+  const TrackRun run = run_track(dir, "--verify " + model + " --max-frames " + std::to_string(frames));
   ASSERT_RUN_OK(run);
-  ASSERT_EQ(run.frames.size(), 5u);
+  ASSERT_EQ(run.frames.size(), static_cast<size_t>(frames));
   size_t inliers = 0, total = 0;
   for (const StreamFrame& f : run.frames) {
     for (const TrackedPoint& p : f.tracks) inliers += p.inlier;
@@ -378,7 +387,8 @@ TEST(TrackCli, FailureBeforeTheFirstFrameCreatesNoOutput) {
 
 // --- TCP sink ---------------------------------------------------------------------------------
 
-constexpr auto kChildLimit = std::chrono::seconds(60);
+// Under emulation a frame takes seconds, not milliseconds: the limit grows with it.
+const auto kChildLimit = std::chrono::seconds(testing::frames_for_run(60, 600));
 
 // A port the kernel had free a moment ago (the caller retries if someone takes it meanwhile).
 int free_loopback_port() {
@@ -403,8 +413,9 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& stderr_path
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const std::vector<std::string> command = testing::with_emulator(argv);  // qemu in a cross build
   std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : command) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = -1;
   if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) pid = -1;
@@ -472,7 +483,8 @@ bool run_tcp_track(const std::string& dir, TcpRun* run) {
     const std::string err_path = make_temp_dir("track_tcp") + "/stderr";
     const std::string listening = "tcp://127.0.0.1:" + std::to_string(port) + ": listening";
     const pid_t pid = spawn({kXfeat, "track", "--source", "images:" + dir, "--out",
-                             "tcp://127.0.0.1:" + std::to_string(port), "--quiet"},
+                             "tcp://127.0.0.1:" + std::to_string(port), "--quiet", "--max-frames",
+                             std::to_string(kTumFrames)},
                             err_path);
     if (pid < 0) return false;
     const auto deadline = Clock::now() + kChildLimit;
@@ -540,7 +552,7 @@ TEST(TrackCli, TcpReadingClientGetsWholeFramesWhileAStalledOneNeverBlocks) {
   XFEAT_REQUIRE_SHARED(dir, kTum);
   TcpRun run;
   ASSERT_TRUE(run_tcp_track(dir, &run)) << "could not start the TCP run: " << run.err;
-  ASSERT_FALSE(run.killed) << "xfeat track hung (killed after 60 s): " << run.err;
+  ASSERT_FALSE(run.killed) << "xfeat track hung (killed after " << kChildLimit.count() << " s): " << run.err;
   EXPECT_EQ(run.exit_code, 0) << run.err;
   ASSERT_GT(run.reader_port, 0) << "the reading client never connected";
   ASSERT_GT(run.stalled_port, 0) << "the stalled client never connected";
@@ -552,7 +564,7 @@ TEST(TrackCli, TcpReadingClientGetsWholeFramesWhileAStalledOneNeverBlocks) {
   ASSERT_FALSE(frames.empty()) << run.err;
   EXPECT_EQ(frames.back().frame, static_cast<uint64_t>(kTumFrames - 1)) << "the reader got the last frame";
   for (size_t i = 1; i < frames.size(); ++i) EXPECT_EQ(frames[i].frame, frames[i - 1].frame + 1) << "no gap";
-  EXPECT_NE(run.err.find("20 frames in"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(std::to_string(kTumFrames) + " frames in"), std::string::npos) << run.err;
   std::printf("reader received frames %llu..%llu\n", static_cast<unsigned long long>(frames.front().frame),
               static_cast<unsigned long long>(frames.back().frame));
 }

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace xfeat::testing {
 
@@ -82,6 +83,35 @@ inline std::string with_emulator(const std::string& command) {
   }
 #else
   return command;
+#endif
+}
+
+// The same for a program started without a shell (posix_spawn, exec): argv with the emulator's
+// words in front when argv[0] is a program of the test's own architecture.
+inline std::vector<std::string> with_emulator(const std::vector<std::string>& argv) {
+#ifdef XFEAT_TEST_EMULATOR
+  const char* env = std::getenv("XFEAT_TEST_EMULATOR");
+  const std::string emulator = env ? env : XFEAT_TEST_EMULATOR;
+  if (emulator.empty() || argv.empty() || !is_own_architecture_elf(argv[0])) return argv;
+  std::vector<std::string> out;
+  std::istringstream words(emulator);
+  for (std::string w; words >> w;) out.push_back(w);
+  // posix_spawn and execv take a path: look a bare emulator name up on PATH.
+  if (!out.empty() && out[0].find('/') == std::string::npos) {
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "/usr/bin:/bin");
+    for (std::string dir; std::getline(dirs, dir, ':');) {
+      const std::string candidate = (dir.empty() ? "." : dir) + "/" + out[0];
+      if (::access(candidate.c_str(), X_OK) == 0) {
+        out[0] = candidate;
+        break;
+      }
+    }
+  }
+  out.insert(out.end(), argv.begin(), argv.end());
+  return out;
+#else
+  return argv;
 #endif
 }
 
