@@ -25,6 +25,7 @@ if(XFEAT_WERROR)
 endif()
 
 include(cmake/SharedData.cmake)   # XFEAT_SHARED: where ../shared (weights, goldens, data) lives
+include(cmake/KernelIsa.cmake)    # XFEAT_ISA: the kernels the generated graphs call
 
 # Libraries, bottom-up: codegen only runs on the build host (cross builds take only its
 # dependency-free xfeat_codegen_model); runtime/platform run on the device.

@@ -36,24 +36,6 @@ else()
   set(_xfeat_codegen_depends xfeat-codegen)
 endif()
 
-# Kernel ISA of the generated graphs (codegen --isa, codegen/emit/kernel_selection.h): neon for
-# aarch64 targets, whose builds compile runtime/kernels/arm/; generic (the portable kernels)
-# otherwise. Ops without a NEON kernel run the generic one either way.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
-  set(_xfeat_isa_default neon)
-else()
-  set(_xfeat_isa_default generic)
-endif()
-set(XFEAT_ISA "${_xfeat_isa_default}" CACHE STRING "Kernels of the generated graph: generic or neon")
-set_property(CACHE XFEAT_ISA PROPERTY STRINGS generic neon)
-if(NOT XFEAT_ISA MATCHES "^(generic|neon)$")
-  message(FATAL_ERROR "XFEAT_ISA must be generic or neon, got '${XFEAT_ISA}'")
-endif()
-if(XFEAT_ISA STREQUAL "neon" AND NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
-  message(FATAL_ERROR "XFEAT_ISA=neon needs an aarch64 target (CMAKE_SYSTEM_PROCESSOR is "
-    "${CMAKE_SYSTEM_PROCESSOR}): the NEON kernels are built only there")
-endif()
-
 if(NOT XFEAT_FRAME_SIZE MATCHES "^([0-9]+)x([0-9]+)$")
   message(FATAL_ERROR "XFEAT_FRAME_SIZE must be WxH, got '${XFEAT_FRAME_SIZE}'")
 endif()

@@ -24,8 +24,8 @@
 namespace {
 
 constexpr char kUsage[] =
-    "usage: xfeat-codegen --weights FILE [--weights FILE ...] [--frame-size WxH ...] [--isa generic|neon]\n"
-    "                     --out DIR [--quiet]\n"
+    "usage: xfeat-codegen --weights FILE [--weights FILE ...] [--frame-size WxH ...]\n"
+    "                     [--isa generic|neon|avx512] --out DIR [--quiet]\n"
     "\n"
     "Reads XFeat weights (the official checkpoint xfeat.pt, or ONNX exports with BatchNorm folded or\n"
     "not), validates every tensor against the architecture, folds BatchNorm and writes into DIR:\n"
@@ -37,7 +37,8 @@ constexpr char kUsage[] =
     "  xfeat_fine_matcher.cc     XFeat*'s match-refinement MLP (weights in xfeat_weights.cc)\n"
     "Default frame size 480x360; the network runs at the size rounded down to multiples of 32.\n"
     "--isa picks the kernels and their weight layouts (codegen/emit/kernel_selection.h): generic\n"
-    "(default, portable) or neon (aarch64 AdvSIMD kernels where they exist, generic elsewhere).\n"
+    "(default, portable), neon (aarch64 AdvSIMD kernels where they exist, generic elsewhere) or\n"
+    "avx512 (x86-64 AVX-512F kernels where they exist; the graph refuses CPUs without it).\n"
     "On any error nothing is written and the exit status is 1.\n";
 
 bool parse_size(const char* s, int* w, int* h) {

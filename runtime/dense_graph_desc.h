@@ -30,6 +30,7 @@ struct DenseGraphDesc {
   // count); `hooks`: nullptr, or per-op callbacks.
   void (*run)(const uint8_t* frame, int stride_bytes, uint8_t* arena, ThreadPool& pool, const RunHooks* hooks);
   const char* weights_source;
+  const char* isa;  // as GraphDesc::isa
 };
 
 // One Linear (+ folded BatchNorm1d, + ReLU) of the fine_matcher, for tests and reports; `run`

@@ -2,6 +2,8 @@
 
 #include <new>
 
+#include "runtime/kernels/isa_support.h"
+
 namespace xfeat {
 
 void Extractor::AlignedFree::operator()(uint8_t* p) const {
@@ -13,7 +15,8 @@ Extractor::Extractor(const GraphDesc& graph, ExtractorOptions options)
       options_(options),
       arena_(static_cast<uint8_t*>(::operator new[](graph.arena_bytes, std::align_val_t(64)))),
       selector_(graph.net_w, graph.net_h, kDefaultTopK),
-      pool_(options.threads > 0 ? options.threads : ThreadPool::hardware_threads()) {
+      pool_(options.threads > 0 ? options.threads : ThreadPool::hardware_threads()),
+      isa_status_(kernels::check_cpu_runs_graph(graph.name, graph.isa)) {
   static_assert(alignof(std::max_align_t) <= 64, "arena alignment");
 }
 
@@ -30,6 +33,7 @@ Status Extractor::extract(const image::GrayView& frame, Features& out) {
 }
 
 Status Extractor::extract(const uint8_t* gray, int stride_bytes, Features& out) {
+  if (!isa_status_) return isa_status_;
   if (!gray) return Status::error("no frame data");
   if (options_.top_k < 1 || options_.top_k > selector_.capacity())
     return Status::error("top_k %d is outside 1..%d (the capacity fixed at build time)", options_.top_k,

@@ -66,6 +66,7 @@ class Extractor {
   std::unique_ptr<uint8_t[], AlignedFree> arena_;
   SparseKeypointSelector selector_;
   ThreadPool pool_;
+  Status isa_status_;  // the graph's kernels run on this CPU, or why not
   const RunHooks* hooks_ = nullptr;
 };
 

@@ -32,6 +32,7 @@ struct GraphDesc {
   // not depend on the thread count). `hooks`: nullptr, or per-op callbacks for profiling.
   void (*run)(const uint8_t* frame, int stride_bytes, uint8_t* arena, ThreadPool& pool, const RunHooks* hooks);
   const char* weights_source;   // which file and hash the weights came from
+  const char* isa;              // kernels run() calls: "generic", "neon" or "avx512" (codegen --isa)
   int op_count;                 // ops of run(), in execution order, described by ops[]
   const GraphOp* ops;
 };

@@ -216,7 +216,7 @@ std::string emit_graph_cc(const PlannedGraph& planned, const PackedWeights& weig
     << "      " << arena_tensor(g, g.feats) << ", " << arena_tensor(g, g.keypoint_logits) << ", "
     << arena_tensor(g, g.reliability) << ",\n      " << arena_tensor(g, g.heatmap) << ", "
     << arena_tensor(g, g.descriptor_map) << ",\n"
-    << "      run_" << sym << ", kWeightsSource, " << g.ops.size() << ", kOps};\n"
+    << "      run_" << sym << ", kWeightsSource, \"" << isa_name(weights.isa) << "\", " << g.ops.size() << ", kOps};\n"
     << "  return graph;\n}\n\n}  // namespace xfeat::model\n";
   return s.str();
 }

@@ -61,7 +61,7 @@ std::string emit_dense_graph_cc(const PlannedGraph& planned, const PackedWeights
     << f32(static_cast<double>(g.scaled_h) / g.net_h) << ",  // resize32 ratios x, y\n"
     << "      " << planned.arena_bytes << "u, " << kArenaAlignment << "u,\n"
     << "      " << arena_tensor(g, g.feats) << ", " << arena_tensor(g, g.reliability) << ",\n"
-    << "      run_dense_" << sym << ", kWeightsSource};\n"
+    << "      run_dense_" << sym << ", kWeightsSource, \"" << isa_name(weights.isa) << "\"};\n"
     << "  return graph;\n}\n\n}  // namespace xfeat::model\n";
   return s.str();
 }

@@ -4,12 +4,20 @@
 
 namespace xfeat::codegen {
 
-const char* isa_name(Isa isa) { return isa == Isa::kNeon ? "neon" : "generic"; }
+const char* isa_name(Isa isa) {
+  switch (isa) {
+    case Isa::kGeneric: return "generic";
+    case Isa::kNeon: return "neon";
+    case Isa::kAvx512: return "avx512";
+  }
+  return "generic";
+}
 
 Isa parse_isa(const std::string& name) {
   if (name == "generic") return Isa::kGeneric;
   if (name == "neon") return Isa::kNeon;
-  throw CodegenError("unknown ISA '" + name + "' (expected generic or neon)");
+  if (name == "avx512") return Isa::kAvx512;
+  throw CodegenError("unknown ISA '" + name + "' (expected generic, neon or avx512)");
 }
 
 KernelChoice select_kernel(OpKind kind, Isa isa) {
@@ -21,6 +29,14 @@ KernelChoice select_kernel(OpKind kind, Isa isa) {
       case OpKind::kConv1x1: return {"f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8};
       case OpKind::kSoftmaxHeatmap8: return {"f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw};
       default: break;  // no NEON variant: the generic kernel runs
+    }
+  }
+  if (isa == Isa::kAvx512) {
+    switch (kind) {
+      case OpKind::kConv3x3s1: return {"f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8};
+      case OpKind::kConv3x3s2: return {"f32_conv3x3s2p1__avx512f_8x32", WeightLayout::kOutputBlocked8};
+      case OpKind::kConv1x1: return {"f32_conv1x1__avx512f_8x32", WeightLayout::kOutputBlocked8};
+      default: break;  // no AVX-512 variant: the generic kernel runs
     }
   }
   // Generic kernels are named after the op: f32_<op>__generic (u8_to_f32 converts from uint8).
@@ -38,6 +54,7 @@ OpKind conv_op_kind(const LayerSpec& layer) {
 std::string kernel_includes(Isa isa) {
   std::string s = "#include \"runtime/kernels/generic/kernels.h\"\n";
   if (isa == Isa::kNeon) s += "#include \"runtime/kernels/arm/kernels_neon.h\"\n";
+  if (isa == Isa::kAvx512) s += "#include \"runtime/kernels/x86/kernels_avx512.h\"\n";
   return s;
 }
 

@@ -3,16 +3,16 @@
 // the layout of every weighted layer, so the packed weights and the kernel reading them cannot
 // disagree.
 //
-// Rule (ncnn's fallback): an op with a NEON variant runs it on `neon`; an op without one runs its
-// generic kernel on either ISA. The choice depends only on the op kind and the ISA, never on the
+// Rule (ncnn's fallback): an op with a variant for the ISA (NEON on `neon`, AVX-512 on `avx512`) runs
+// it; an op without one runs its generic kernel on any ISA. The choice depends only on the op kind and the ISA, never on the
 // frame size, so one packed weight array serves every graph of a build (sparse and dense).
 //
-//   op              generic                            neon
-//   conv3x3s1p1     f32_conv3x3s1p1__generic (OIHW)     f32_conv3x3s1p1__neon_8x12 (kOutputBlocked8)
-//   conv3x3s2p1     f32_conv3x3s2p1__generic (OIHW)     f32_conv3x3s2p1__neon_8x12 (kOutputBlocked8)
-//   conv1x1         f32_conv1x1__generic (OIHW)         f32_conv1x1__neon_8x12 (kOutputBlocked8)
-//   softmax_heatmap8 f32_softmax_heatmap8__generic      f32_softmax_heatmap8__neon_rr2_p5_x4
-//   other ops       f32_<op>__generic                  (generic)
+//   op               generic (OIHW)                 neon (kOutputBlocked8)           avx512 (kOutputBlocked8)
+//   conv3x3s1p1      f32_conv3x3s1p1__generic       f32_conv3x3s1p1__neon_8x12       f32_conv3x3s1p1__avx512f_8x32
+//   conv3x3s2p1      f32_conv3x3s2p1__generic       f32_conv3x3s2p1__neon_8x12       f32_conv3x3s2p1__avx512f_8x32
+//   conv1x1          f32_conv1x1__generic           f32_conv1x1__neon_8x12           f32_conv1x1__avx512f_8x32
+//   softmax_heatmap8 f32_softmax_heatmap8__generic  f32_softmax_heatmap8__neon_rr2_p5_x4  (generic)
+//   other ops        f32_<op>__generic              (generic)                        (generic)
 #pragma once
 
 #include <string>
@@ -26,9 +26,10 @@ namespace xfeat::codegen {
 enum class Isa {
   kGeneric,  // portable C++: the specification kernels only
   kNeon,     // aarch64 AdvSIMD (ARMv8.0: Cortex-A53): runtime/kernels/arm/
+  kAvx512,   // x86-64 AVX-512F: runtime/kernels/x86/, for development and test hosts
 };
 
-// "generic" / "neon" (the --isa values); parse_isa throws CodegenError on anything else.
+// "generic" / "neon" / "avx512" (the --isa values); parse_isa throws CodegenError on anything else.
 const char* isa_name(Isa isa);
 Isa parse_isa(const std::string& name);
 

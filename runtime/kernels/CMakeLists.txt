@@ -15,6 +15,7 @@ add_library(xfeat_kernels STATIC
   generic/f32_softmax_heatmap8.cc
   generic/f32_space_to_depth8.cc
   generic/u8_to_f32.cc
+  isa_support.cc
 )
 target_include_directories(xfeat_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -33,4 +34,18 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   # dispatch costs more than the copy (3x the packing instructions).
   set_source_files_properties(${_xfeat_neon_kernels} PROPERTIES
     COMPILE_OPTIONS "-fno-schedule-insns;-fno-tree-loop-distribute-patterns")
+endif()
+
+# AVX-512F variants (x86/, runtime/kernels/x86/kernels_avx512.h), compiled for x86-64 targets with
+# AVX-512F enabled in these files only; the generated graph calls them when XFEAT_ISA is avx512,
+# and refuses to run on a CPU without it (runtime/kernels/isa_support.h).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(_xfeat_avx512_kernels
+    x86/f32_conv1x1__avx512f_8x32.cc
+    x86/f32_conv3x3s1p1__avx512f_8x32.cc
+    x86/f32_conv3x3s2p1__avx512f_8x32.cc)
+  target_sources(xfeat_kernels PRIVATE ${_xfeat_avx512_kernels})
+  # GCC 12's avx512fintrin.h initialises _mm512_undefined_ps() from itself, which
+  # -Wmaybe-uninitialized reports in every _mm512_max_ps/_mm512_min_ps (GCC bug 105593, fixed in 13).
+  set_source_files_properties(${_xfeat_avx512_kernels} PROPERTIES COMPILE_OPTIONS "-mavx512f;-Wno-maybe-uninitialized")
 endif()

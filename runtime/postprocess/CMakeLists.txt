@@ -8,3 +8,9 @@ target_include_directories(xfeat_postprocess PUBLIC ${PROJECT_SOURCE_DIR})
 # Scores and descriptors must round like PyTorch's separate mul/add: a fused multiply-add
 # (default on aarch64) would change the last bits and flip near-tied keypoint orders.
 target_compile_options(xfeat_postprocess PRIVATE -ffp-contract=off)
+# std::fma is a libm call on baseline x86-64 (no FMA instruction): on builds whose graph already
+# requires AVX-512F (XFEAT_ISA=avx512; every such CPU has FMA3) it becomes one instruction. The
+# same rounding either way: fma rounds once by definition.
+if(XFEAT_ISA STREQUAL "avx512")
+  target_compile_options(xfeat_postprocess PRIVATE -mfma)
+endif()

@@ -78,8 +78,9 @@ float sample_bilinear(const float* map, int w, int h, float gx, float gy) {
   return std::fma(tap(x_east, y_south), to_north * to_west, with_sw);
 }
 
-void sample_bicubic(const float* maps, int channels, int w, int h, float gx, float gy, float* out) {
-  assert(maps && channels > 0 && w > 0 && h > 0 && out);
+void sample_bicubic_hwc(const float* map, int channels, int w, int h, float gx, float gy, const float* zeros,
+                        float* out) {
+  assert(map && channels > 0 && w > 0 && h > 0 && zeros && out);
   const float x = source_from_grid(gx, w);
   const float y = source_from_grid(gy, h);
   const float x_floor = std::floor(x), y_floor = std::floor(y);
@@ -87,26 +88,23 @@ void sample_bicubic(const float* maps, int channels, int w, int h, float gx, flo
   cubic_coefficients(x - x_floor, coeff_x);
   cubic_coefficients(y - y_floor, coeff_y);
 
-  // The 4x4 taps' offsets in a plane, or -1 for taps in the zero padding.
-  int offset[4][4];
+  // The 4x4 taps' channel runs, `zeros` for taps in the padding.
+  const float* tap[4][4];
   for (int i = 0; i < 4; ++i) {
     const float ty = y_floor + static_cast<float>(i - 1);
     for (int j = 0; j < 4; ++j) {
       const float tx = x_floor + static_cast<float>(j - 1);
-      offset[i][j] = inside(tx, w) && inside(ty, h)
-                         ? static_cast<int>(ty) * w + static_cast<int>(tx)
-                         : -1;
+      tap[i][j] = inside(tx, w) && inside(ty, h)
+                      ? map + (static_cast<size_t>(ty) * w + static_cast<size_t>(tx)) * channels
+                      : zeros;
     }
   }
 
-  const int plane = w * h;
   for (int c = 0; c < channels; ++c) {
-    const float* map = maps + c * plane;
     // Rows first (interpolate along x), then one interpolation along y, as ATen does.
     float along_x[4];
     for (int i = 0; i < 4; ++i) {
-      float v[4];
-      for (int j = 0; j < 4; ++j) v[j] = offset[i][j] >= 0 ? map[offset[i][j]] : 0.0f;
+      const float v[4] = {tap[i][0][c], tap[i][1][c], tap[i][2][c], tap[i][3][c]};
       along_x[i] = interpolate_row(coeff_x, v);
     }
     out[c] = interpolate_column(coeff_y, along_x);

@@ -36,8 +36,12 @@ float sample_nearest(const float* map, int w, int h, float gx, float gy);
 // One channel, w x h. Four taps, zero outside.
 float sample_bilinear(const float* map, int w, int h, float gx, float gy);
 
-// `channels` planes of w x h (CHW); writes one value per channel to `out`. Cubic convolution
-// with A = -0.75 over a 4x4 neighbourhood, taps outside the map count as zero.
-void sample_bicubic(const float* maps, int channels, int w, int h, float gx, float gy, float* out);
+// A w x h map of `channels` values per position, interleaved (HWC: map[(y * w + x) * channels +
+// c]); writes one value per channel to `out`. Cubic convolution with A = -0.75 over a 4x4
+// neighbourhood, taps outside the map count as zero. Interleaved, each tap is one contiguous run
+// of channels (the inner loop vectorises) instead of `channels` reads a plane apart.
+// `zeros`: `channels` zeros, read for the taps in the padding.
+void sample_bicubic_hwc(const float* map, int channels, int w, int h, float gx, float gy, const float* zeros,
+                        float* out);
 
 }  // namespace xfeat

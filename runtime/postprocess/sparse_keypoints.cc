@@ -29,6 +29,12 @@ void l2_normalise(float* v, int n) {
   for (int i = 0; i < n; ++i) v[i] /= norm;
 }
 
+// CHW planes to HWC: hwc[p * channels + c] = chw[c * positions + p].
+void interleave_channels(const float* chw, int channels, int positions, float* hwc) {
+  for (int p = 0; p < positions; ++p)
+    for (int c = 0; c < channels; ++c) hwc[static_cast<size_t>(p) * channels + c] = chw[static_cast<size_t>(c) * positions + p];
+}
+
 template <typename T>
 std::unique_ptr<T[]> allocate(int n) {
   return std::unique_ptr<T[]>(new (std::nothrow) T[static_cast<size_t>(n)]);
@@ -45,11 +51,14 @@ SparseKeypointSelector::SparseKeypointSelector(int net_w, int net_h, int capacit
   candidate_pixel_ = allocate<int>(candidate_capacity_);
   candidate_score_ = allocate<float>(candidate_capacity_);
   order_ = allocate<int>(candidate_capacity_);
-  if (!candidate_pixel_ || !candidate_score_ || !order_) capacity_ = candidate_capacity_ = 0;
+  descriptor_hwc_ = allocate<float>(cells * kDescriptorDim);
+  if (!candidate_pixel_ || !candidate_score_ || !order_ || !descriptor_hwc_) capacity_ = candidate_capacity_ = 0;
 }
 
 size_t SparseKeypointSelector::scratch_bytes() const {
-  return static_cast<size_t>(candidate_capacity_) * (2 * sizeof(int) + sizeof(float));
+  const size_t cells = static_cast<size_t>(net_w_ / kCellSize) * (net_h_ / kCellSize);
+  return static_cast<size_t>(candidate_capacity_) * (2 * sizeof(int) + sizeof(float)) +
+         (capacity_ > 0 ? cells * kDescriptorDim * sizeof(float) : 0);
 }
 
 int SparseKeypointSelector::select(const SparseMaps& maps, float threshold, int top_k,
@@ -83,6 +92,7 @@ int SparseKeypointSelector::select(const SparseMaps& maps, float threshold, int 
 
   const int count =
       select_top_k(candidate_score_.get(), positive, std::min(top_k, capacity_), order_.get());
+  if (count > 0) interleave_channels(maps.descriptor_map, kDescriptorDim, cells_w * cells_h, descriptor_hwc_.get());
   for (int k = 0; k < count; ++k) {
     const int best = order_[k];
     const int pixel = candidate_pixel_[best];
@@ -91,8 +101,8 @@ int SparseKeypointSelector::select(const SparseMaps& maps, float threshold, int 
     xy[2 * k + 1] = y * scale_y;
     scores[k] = candidate_score_[best];
     float* descriptor = descriptors + static_cast<size_t>(k) * kDescriptorDim;
-    sample_bicubic(maps.descriptor_map, kDescriptorDim, cells_w, cells_h,
-                   grid_from_pixel(x, net_w_), grid_from_pixel(y, net_h_), descriptor);
+    sample_bicubic_hwc(descriptor_hwc_.get(), kDescriptorDim, cells_w, cells_h, grid_from_pixel(x, net_w_),
+                       grid_from_pixel(y, net_h_), zero_descriptor_, descriptor);
     l2_normalise(descriptor, kDescriptorDim);
   }
   return count;

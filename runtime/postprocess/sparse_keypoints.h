@@ -56,6 +56,8 @@ class SparseKeypointSelector {
   std::unique_ptr<int[]> candidate_pixel_;    // y * net_w + x of each NMS candidate
   std::unique_ptr<float[]> candidate_score_;  // their scores
   std::unique_ptr<int[]> order_;              // candidate indices, best first
+  std::unique_ptr<float[]> descriptor_hwc_;   // the descriptor map interleaved, [cell][64]
+  float zero_descriptor_[kDescriptorDim] = {};  // the bicubic taps in the padding
 };
 
 }  // namespace xfeat

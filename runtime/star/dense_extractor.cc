@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <new>
 
+#include "runtime/kernels/isa_support.h"
 #include "runtime/postprocess/top_k.h"
 
 namespace xfeat {
@@ -20,6 +21,10 @@ Status validate(const StarModelDesc& model) {
   const DenseGraphDesc& b = *model.upscaled;
   if (a.frame_w != b.frame_w || a.frame_h != b.frame_h)
     return Status::error("XFeat*: dense graphs %s and %s take different frame sizes", a.name, b.name);
+  for (const DenseGraphDesc* g : {&a, &b}) {
+    const Status isa = kernels::check_cpu_runs_graph(g->name, g->isa);
+    if (!isa) return isa;
+  }
   for (const DenseGraphDesc* g : {&a, &b})
     if (g->feats.c != kDescriptorDim || g->feats.h != g->reliability.h || g->feats.w != g->reliability.w)
       return Status::error("XFeat*: dense graph %s has %dx%dx%d feats for a %dx%d reliability map", g->name,

@@ -52,11 +52,25 @@ TEST(KernelSelection, NeonVariantsOrTheGenericFallback) {
   }
 }
 
+TEST(KernelSelection, Avx512VariantsOrTheGenericFallback) {
+  EXPECT_EQ(select_kernel(OpKind::kConv3x3s1, Isa::kAvx512).function, "f32_conv3x3s1p1__avx512f_8x32");
+  EXPECT_EQ(select_kernel(OpKind::kConv3x3s2, Isa::kAvx512).function, "f32_conv3x3s2p1__avx512f_8x32");
+  EXPECT_EQ(select_kernel(OpKind::kConv1x1, Isa::kAvx512).function, "f32_conv1x1__avx512f_8x32");
+  for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1})
+    EXPECT_EQ(select_kernel(kind, Isa::kAvx512).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
+  for (OpKind kind : kAllKinds) {
+    if (kind == OpKind::kConv3x3s1 || kind == OpKind::kConv3x3s2 || kind == OpKind::kConv1x1) continue;
+    EXPECT_EQ(select_kernel(kind, Isa::kAvx512).function, generic_name(kind)) << op_name(kind);
+  }
+}
+
 TEST(KernelSelection, IsaNames) {
   EXPECT_EQ(parse_isa("generic"), Isa::kGeneric);
   EXPECT_EQ(parse_isa("neon"), Isa::kNeon);
   EXPECT_STREQ(isa_name(Isa::kNeon), "neon");
   EXPECT_STREQ(isa_name(Isa::kGeneric), "generic");
+  EXPECT_EQ(parse_isa("avx512"), Isa::kAvx512);
+  EXPECT_STREQ(isa_name(Isa::kAvx512), "avx512");
   EXPECT_THROW(parse_isa("sse"), CodegenError);
   EXPECT_THROW(parse_isa("NEON"), CodegenError);
 }
@@ -121,6 +135,11 @@ TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
                            "kernels::f32_instance_norm__generic("})
     EXPECT_NE(neon.find(call), std::string::npos) << call;
   EXPECT_EQ(neon.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
+  EXPECT_NE(neon.find("kWeightsSource, \"neon\""), std::string::npos) << "the graph records its ISA";
+  const std::string avx512 = emit_graph_cc(planned, pack_backbone(model, Isa::kAvx512), "test");
+  EXPECT_NE(avx512.find("#include \"runtime/kernels/x86/kernels_avx512.h\""), std::string::npos);
+  EXPECT_NE(avx512.find("kernels::f32_conv1x1__avx512f_8x32("), std::string::npos);
+  EXPECT_EQ(avx512.find("__neon"), std::string::npos);
 }
 
 }  // namespace

@@ -18,13 +18,14 @@ xfeat_add_test(test_kernels
   LIBS xfeat_kernels xfeat_codegen_model
 )
 
-# NEON kernels against the generic ones, every tile tail and XFeat's real layer shapes: built only
-# for aarch64 targets (cross builds run it under qemu-aarch64), so other hosts skip it.
+# SIMD kernels against the generic ones: the blocked-weight convolutions of this target (NEON on
+# aarch64, AVX-512 on x86-64, blocked_conv_kernels.h) and, on aarch64, the NEON softmax. Cross builds
+# run it under qemu-aarch64.
+set(_simd_tests blocked_conv_test.cc)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
-  xfeat_add_test(test_kernels_neon
-    SOURCES
-      neon_conv_test.cc
-      neon_softmax_heatmap8_test.cc
-    LIBS xfeat_kernels xfeat_codegen_model
-  )
+  list(APPEND _simd_tests neon_softmax_heatmap8_test.cc)
 endif()
+xfeat_add_test(test_kernels_simd
+  SOURCES ${_simd_tests}
+  LIBS xfeat_kernels xfeat_codegen_model
+)

@@ -79,9 +79,14 @@ TEST(GridSample, BicubicMatchesTorch) {
       {30, 2, {0.168026209f, 1.4148494f}},      {17, 20, {1.32902479f, 0.363522917f}},
       {31, 0, {0.0736328065f, 0.747924805f}},   {0, 23, {0.239062503f, 0.199218765f}},
   };
+  // The sampler reads channels interleaved per position (HWC).
+  float map_hwc[kChannels * kMapH * kMapW];
+  for (int c = 0; c < kChannels; ++c)
+    for (int i = 0; i < kMapW * kMapH; ++i) map_hwc[i * kChannels + c] = kMap[c * kMapW * kMapH + i];
+  const float zeros[kChannels] = {};
   for (const Probe& p : probes) {
     float out[kChannels];
-    sample_bicubic(kMap, kChannels, kMapW, kMapH, gx_of(p.x), gy_of(p.y), out);
+    sample_bicubic_hwc(map_hwc, kChannels, kMapW, kMapH, gx_of(p.x), gy_of(p.y), zeros, out);
     for (int c = 0; c < kChannels; ++c) {
       EXPECT_EQ(out[c], p.expected[c]) << "pixel (" << p.x << ", " << p.y << ") channel " << c;
     }
@@ -93,7 +98,8 @@ TEST(GridSample, BicubicReproducesAConstantInside) {
   float ones[kChannels * kMapW * kMapH];
   for (float& v : ones) v = 1.0f;
   float out[kChannels];
-  sample_bicubic(ones, kChannels, kMapW, kMapH, 0.0f, 0.0f, out);  // centre of the map
+  const float zeros[kChannels] = {};
+  sample_bicubic_hwc(ones, kChannels, kMapW, kMapH, 0.0f, 0.0f, zeros, out);  // centre of the map
   EXPECT_NEAR(out[0], 1.0f, 1e-6f);
   EXPECT_NEAR(out[1], 1.0f, 1e-6f);
 }

@@ -149,7 +149,8 @@ TEST(SparseKeypointSelector, CountsCandidatesBeyondTheScratch) {
   EXPECT_EQ(selector.dropped_candidates(), kW * kH - 20 * cells);
   EXPECT_GT(out.count, 0);
   EXPECT_LE(out.count, 20 * cells);
-  EXPECT_EQ(selector.scratch_bytes(), static_cast<size_t>(20 * cells) * 12);
+  // 12 bytes per candidate, and the descriptor map interleaved (64 floats per cell).
+  EXPECT_EQ(selector.scratch_bytes(), static_cast<size_t>(20 * cells) * 12 + static_cast<size_t>(cells) * 64 * 4);
 }
 
 TEST(SparseKeypointSelector, RejectsMapsOfAnotherSize) {

@@ -1,14 +1,15 @@
-// Tester for the NEON convolution kernels (aarch64 only): runs the generic kernel (the
-// specification) on OIHW weights and the NEON kernel on the same weights packed as the codegen
+// Tester for the SIMD convolution kernels that read WeightLayout::kOutputBlocked8 (NEON on
+// aarch64, AVX-512 on x86-64; blocked_conv_kernels.h lists them): runs the generic kernel (the
+// specification) on OIHW weights and the SIMD kernel on the same weights packed as the codegen
 // packs them (weight_layout.h), then compares every output:
 //
-//   |neon - generic| <= 4 * FLT_EPSILON * sqrt(K) * (|bias| + sum |w * x|),  K = in_c * k * k + 1
+//   |simd - generic| <= 4 * FLT_EPSILON * sqrt(K) * (|bias| + sum |w * x|),  K = in_c * k * k + 1
 //
-// (kernels_neon.h). The magnitude term is the generic kernel run on |in|, |w|, |bias|, so the
+// (kernels_neon.h, kernels_avx512.h). The magnitude term is the generic kernel run on |in|, |w|, |bias|, so the
 // check is cheap enough for XFeat's full layer shapes. Inputs carry NaN guards (a read outside
 // the tensor poisons results), outputs value guards (a write outside is caught). A failure prints
 // every parameter.
-//   NeonConvTester().kernel_size(3).stride(2).in_c(13).out_c(9).h(7).w(29).relu().Test();
+//   BlockedConvTester(kernels).kernel_size(3).stride(2).in_c(13).out_c(9).h(7).w(29).relu().Test();
 #pragma once
 
 #include <gtest/gtest.h>
@@ -20,39 +21,41 @@
 #include <string>
 #include <vector>
 
-#include "runtime/kernels/arm/kernels_neon.h"
 #include "runtime/kernels/generic/kernels.h"
 #include "runtime/kernels/weight_layout.h"
+#include "tests/kernels/blocked_conv_kernels.h"
 #include "tests/kernels/kernel_test_data.h"
 #include "tests/kernels/naive_reference.h"
 
 namespace xfeat::kernels::testing {
 
-class NeonConvTester {
+class BlockedConvTester {
  public:
-  NeonConvTester& kernel_size(int k) { kernel_ = k; return *this; }
-  NeonConvTester& stride(int s) { stride_ = s; return *this; }
-  NeonConvTester& in_c(int c) { in_c_ = c; return *this; }
-  NeonConvTester& out_c(int c) { out_c_ = c; return *this; }
-  NeonConvTester& h(int v) { h_ = v; return *this; }
-  NeonConvTester& w(int v) { w_ = v; return *this; }
-  NeonConvTester& clamp(float lo, float hi) { out_min_ = lo; out_max_ = hi; return *this; }
-  NeonConvTester& relu() { return clamp(0.0f, INFINITY); }
-  NeonConvTester& seed(uint32_t s) { seed_ = s; return *this; }
-  NeonConvTester& label(std::string l) { label_ = std::move(l); return *this; }
+  explicit BlockedConvTester(const BlockedConvKernels& kernels) : kernels_(kernels) {}
+
+  BlockedConvTester& kernel_size(int k) { kernel_ = k; return *this; }
+  BlockedConvTester& stride(int s) { stride_ = s; return *this; }
+  BlockedConvTester& in_c(int c) { in_c_ = c; return *this; }
+  BlockedConvTester& out_c(int c) { out_c_ = c; return *this; }
+  BlockedConvTester& h(int v) { h_ = v; return *this; }
+  BlockedConvTester& w(int v) { w_ = v; return *this; }
+  BlockedConvTester& clamp(float lo, float hi) { out_min_ = lo; out_max_ = hi; return *this; }
+  BlockedConvTester& relu() { return clamp(0.0f, INFINITY); }
+  BlockedConvTester& seed(uint32_t s) { seed_ = s; return *this; }
+  BlockedConvTester& label(std::string l) { label_ = std::move(l); return *this; }
 
   int out_h() const { return reference::conv_out_size(h_, kernel_, stride_); }
   int out_w() const { return reference::conv_out_size(w_, kernel_, stride_); }
 
-  std::string kernel_name() const {
-    if (kernel_ == 1) return "f32_conv1x1__neon_8x12";
-    return stride_ == 1 ? "f32_conv3x3s1p1__neon_8x12" : "f32_conv3x3s2p1__neon_8x12";
+  const BlockedConvKernels::Kernel& kernel() const {
+    if (kernel_ == 1) return kernels_.conv1x1;
+    return stride_ == 1 ? kernels_.conv3x3s1 : kernels_.conv3x3s2;
   }
 
   std::string params() const {
     char text[256];
     std::snprintf(text, sizeof(text), "%s%s%s: conv%dx%ds%d in_c=%d out_c=%d h=%d w=%d clamp=[%g, %g] seed=%u",
-                  label_.c_str(), label_.empty() ? "" : " ", kernel_name().c_str(), kernel_, kernel_, stride_, in_c_,
+                  label_.c_str(), label_.empty() ? "" : " ", kernel().name, kernel_, kernel_, stride_, in_c_,
                   out_c_, h_, w_, out_min_, out_max_, seed_);
     return text;
   }
@@ -78,8 +81,8 @@ class NeonConvTester {
     GuardedBuffer expected(out_size, kOutputGuard);
     GuardedBuffer got(out_size, kOutputGuard);
     run_generic(in.data(), weights.data(), bias.data(), expected.data(), out_min_, out_max_);
-    run_neon(in.data(), packed_w.data(), packed_b.data(), got.data());
-    ASSERT_TRUE(got.guards_intact()) << "NEON kernel wrote outside its output; " << params();
+    run_simd(in.data(), packed_w.data(), packed_b.data(), got.data());
+    ASSERT_TRUE(got.guards_intact()) << kernel().name << " wrote outside its output; " << params();
 
     // Error scale: the generic kernel on magnitudes, unclamped.
     GuardedBuffer abs_in(in.size());
@@ -115,16 +118,15 @@ class NeonConvTester {
     }
   }
 
-  void run_neon(const float* in, const float* wt, const float* b, float* out) const {
+  void run_simd(const float* in, const float* wt, const float* b, float* out) const {
     if (kernel_ == 1) {
-      f32_conv1x1__neon_8x12(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_);
-    } else if (stride_ == 1) {
-      f32_conv3x3s1p1__neon_8x12(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      kernels_.conv1x1.pointwise(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_);
     } else {
-      f32_conv3x3s2p1__neon_8x12(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      kernel().spatial(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
     }
   }
 
+  const BlockedConvKernels& kernels_;
   int kernel_ = 3;
   int stride_ = 1;
   int in_c_ = 1;
