@@ -42,8 +42,9 @@ int main(int argc, char** argv) {
   if (!std::strcmp(command, "devices")) return devices_command(argc - 2, argv + 2);
   if (!std::strcmp(command, "version") || !std::strcmp(command, "--version")) {
     const xfeat::GraphDesc& g = xfeat::model::default_graph();
-    std::printf("xfeat-edge 0.1.0: graph %s (network %dx%d), arena %zu bytes, top-k capacity %d\nweights: %s\n",
-                g.name, g.net_w, g.net_h, g.arena_bytes, XFEAT_TOP_K, g.weights_source);
+    std::printf("xfeat-edge 0.1.0: graph %s (network %dx%d, %s kernels), arena %zu bytes, top-k capacity %d\n"
+                "weights: %s\n",
+                g.name, g.net_w, g.net_h, g.isa, g.arena_bytes, XFEAT_TOP_K, g.weights_source);
     return 0;
   }
   std::fprintf(stderr, "xfeat: unknown command '%s'\n\n%s", command, kHelp);

@@ -20,6 +20,23 @@ TEST(Extractor, RejectsAFrameOfAnotherSize) {
   EXPECT_NE(std::string(s.message()).find("takes 480x360"), std::string::npos) << s.message();
 }
 
+TEST(Extractor, RefusesAGraphForKernelsThisCpuCannotRun) {
+  // A graph records the ISA of its kernels (codegen --isa); one for an ISA this CPU lacks must
+  // fail with a message instead of dying on an illegal instruction.
+  GraphDesc foreign = model::default_graph();
+  foreign.isa = "no-such-isa";
+  Extractor extractor(foreign);
+  std::vector<uint8_t> pixels(static_cast<size_t>(extractor.frame_width()) * extractor.frame_height(), 128);
+  Features f;
+  const Status s = extractor.extract(pixels.data(), extractor.frame_width(), f);
+  ASSERT_FALSE(s.is_ok());
+  EXPECT_NE(std::string(s.message()).find("no-such-isa kernels, which this CPU cannot run"), std::string::npos)
+      << s.message();
+  EXPECT_NE(std::string(s.message()).find("-DXFEAT_ISA=generic"), std::string::npos) << s.message();
+  Extractor own(model::default_graph());
+  EXPECT_TRUE(own.extract(pixels.data(), own.frame_width(), f).is_ok()) << "this build's own graph runs here";
+}
+
 TEST(Extractor, RejectsTopKAboveCapacity) {
   ExtractorOptions options;
   options.top_k = kDefaultTopK + 1;
