@@ -47,5 +47,5 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_sources(xfeat_kernels PRIVATE ${_xfeat_avx512_kernels})
   # GCC 12's avx512fintrin.h initialises _mm512_undefined_ps() from itself, which
   # -Wmaybe-uninitialized reports in every _mm512_max_ps/_mm512_min_ps (GCC bug 105593, fixed in 13).
-  set_source_files_properties(${_xfeat_avx512_kernels} PROPERTIES COMPILE_OPTIONS "-mavx512f;-Wno-maybe-uninitialized")
+  set_source_files_properties(${_xfeat_avx512_kernels} PROPERTIES COMPILE_OPTIONS "-mavx512f;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 endif()
