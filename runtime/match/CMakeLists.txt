@@ -5,8 +5,14 @@ add_library(xfeat_match STATIC
   mnn_matcher.cc)
 target_include_directories(xfeat_match PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(xfeat_match PUBLIC XFEAT_TOP_K=${XFEAT_TOP_K})
-# aarch64: the NEON tile (arm/), which mnn_matcher.cc then calls instead of the generic one.
+# aarch64: the NEON tile (arm/); x86-64 builds whose graphs need AVX-512F anyway (XFEAT_ISA=avx512,
+# cmake/KernelIsa.cmake): the AVX-512 tile (x86/). mnn_matcher.cc then calls it instead of the
+# generic one.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   target_sources(xfeat_match PRIVATE arm/f32_similarity_tile__neon_4x16.cc)
   target_compile_definitions(xfeat_match PRIVATE XFEAT_MATCH_NEON=1)
+elseif(XFEAT_ISA STREQUAL "avx512")
+  target_sources(xfeat_match PRIVATE x86/f32_similarity_tile__avx512f_8x32.cc)
+  set_source_files_properties(x86/f32_similarity_tile__avx512f_8x32.cc PROPERTIES COMPILE_OPTIONS -mavx512f)
+  target_compile_definitions(xfeat_match PRIVATE XFEAT_MATCH_AVX512=1)
 endif()

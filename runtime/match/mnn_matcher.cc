@@ -7,6 +7,8 @@
 #include "runtime/match/f32_similarity_tile.h"
 #if XFEAT_MATCH_NEON
 #include "runtime/match/arm/f32_similarity_tile_neon.h"
+#elif XFEAT_MATCH_AVX512
+#include "runtime/match/x86/f32_similarity_tile_avx512.h"
 #endif
 
 namespace xfeat {
@@ -17,10 +19,12 @@ namespace {
 constexpr int kRowTile = 64;
 constexpr int kColTile = 64;
 
-// The tile kernel, fixed at compile time: NEON in aarch64 builds (runtime/match/CMakeLists.txt),
-// the generic specification elsewhere.
+// The tile kernel, fixed at compile time: NEON in aarch64 builds, AVX-512 in x86-64 builds with
+// XFEAT_ISA=avx512 (runtime/match/CMakeLists.txt), the generic specification elsewhere.
 #if XFEAT_MATCH_NEON
 constexpr auto kSimilarityTile = f32_similarity_tile__neon_4x16;
+#elif XFEAT_MATCH_AVX512
+constexpr auto kSimilarityTile = f32_similarity_tile__avx512f_8x32;
 #else
 constexpr auto kSimilarityTile = f32_similarity_tile__generic;
 #endif

@@ -8,7 +8,10 @@ xfeat_add_test(test_match
     mnn_golden_test.cc
   LIBS xfeat_match xfeat_platform)
 xfeat_add_test(test_match_no_allocation SOURCES mnn_no_allocation_test.cc LIBS xfeat_match)
-# aarch64 only: the NEON tile against the generic one.
+# The SIMD tile of this build (NEON on aarch64, AVX-512 with XFEAT_ISA=avx512) against the generic one.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
-  xfeat_add_test(test_match_neon SOURCES neon_similarity_tile_test.cc LIBS xfeat_match)
+  xfeat_add_test(test_match_simd SOURCES simd_similarity_tile_test.cc LIBS xfeat_match)
+  target_compile_definitions(test_match_simd PRIVATE XFEAT_TEST_SIMILARITY_NEON=1)
+elseif(XFEAT_ISA STREQUAL "avx512")
+  xfeat_add_test(test_match_simd SOURCES simd_similarity_tile_test.cc LIBS xfeat_match xfeat_kernels)
 endif()
