@@ -29,10 +29,10 @@
 namespace xfeat::kernels {
 namespace {
 
+using neon::kMainTileCols;
 using neon::kTileCols;
 using neon::kTileRows;
 
-constexpr int kMainTileCols = 12;  // NR of the main tile
 constexpr int kPixelChunk = 96;    // a multiple of kMainTileCols: only the last chunk has a tail
 static_assert(kPixelChunk % kMainTileCols == 0, "chunks must not split tiles");
 
@@ -45,199 +45,32 @@ struct Block {
   float out_min, out_max;  // broadcast after each tile's loop, which needs the registers
 };
 
-// 8 output channels x 12 pixels starting at pixel p: the main tile, 24 accumulators; per input
-// channel one 8-float weight load, one 12-float input load (3 q registers), 24 fmla by lane.
+// 8 output channels x NR pixels starting at pixel p (neon::Tile): NR = 12 is the main tile, 24
+// accumulators; per input channel one 8-float weight load, one NR-float input load, 8 * NR/4 fmla
+// by lane; NR = 8 and 4 are the tails of 8-11 and 4-7 pixels. Two input channels per iteration,
+// then the odd one.
 // Not inlined: inside the pixel loop GCC's allocator runs out of registers and adds moves to the
-// channel loop (62 instructions per 48 fmla instead of 58).
-__attribute__((noinline)) void tile_8x12(const Block& b, const float* in, size_t p) {
-  const float32x4_t vb0123 = vld1q_f32(b.bias);
-  const float32x4_t vb4567 = vld1q_f32(b.bias + 4);
-  float32x4_t vacc0x0123 = vdupq_laneq_f32(vb0123, 0), vacc0x4567 = vacc0x0123, vacc0x89AB = vacc0x0123;
-  float32x4_t vacc1x0123 = vdupq_laneq_f32(vb0123, 1), vacc1x4567 = vacc1x0123, vacc1x89AB = vacc1x0123;
-  float32x4_t vacc2x0123 = vdupq_laneq_f32(vb0123, 2), vacc2x4567 = vacc2x0123, vacc2x89AB = vacc2x0123;
-  float32x4_t vacc3x0123 = vdupq_laneq_f32(vb0123, 3), vacc3x4567 = vacc3x0123, vacc3x89AB = vacc3x0123;
-  float32x4_t vacc4x0123 = vdupq_laneq_f32(vb4567, 0), vacc4x4567 = vacc4x0123, vacc4x89AB = vacc4x0123;
-  float32x4_t vacc5x0123 = vdupq_laneq_f32(vb4567, 1), vacc5x4567 = vacc5x0123, vacc5x89AB = vacc5x0123;
-  float32x4_t vacc6x0123 = vdupq_laneq_f32(vb4567, 2), vacc6x4567 = vacc6x0123, vacc6x89AB = vacc6x0123;
-  float32x4_t vacc7x0123 = vdupq_laneq_f32(vb4567, 3), vacc7x4567 = vacc7x0123, vacc7x89AB = vacc7x0123;
-  // One input channel: 8 weights (a column of the tile) times 12 pixels (a row), fmla by lane.
-  auto fma = [&](const float* w, const float* x) {
-    const float32x4_t va0123 = vld1q_f32(w);
-    const float32x4_t va4567 = vld1q_f32(w + 4);
-    const float32x4_t vx0123 = vld1q_f32(x);
-    const float32x4_t vx4567 = vld1q_f32(x + 4);
-    const float32x4_t vx89AB = vld1q_f32(x + 8);
-    vacc0x0123 = vfmaq_laneq_f32(vacc0x0123, vx0123, va0123, 0);
-    vacc0x4567 = vfmaq_laneq_f32(vacc0x4567, vx4567, va0123, 0);
-    vacc0x89AB = vfmaq_laneq_f32(vacc0x89AB, vx89AB, va0123, 0);
-    vacc1x0123 = vfmaq_laneq_f32(vacc1x0123, vx0123, va0123, 1);
-    vacc1x4567 = vfmaq_laneq_f32(vacc1x4567, vx4567, va0123, 1);
-    vacc1x89AB = vfmaq_laneq_f32(vacc1x89AB, vx89AB, va0123, 1);
-    vacc2x0123 = vfmaq_laneq_f32(vacc2x0123, vx0123, va0123, 2);
-    vacc2x4567 = vfmaq_laneq_f32(vacc2x4567, vx4567, va0123, 2);
-    vacc2x89AB = vfmaq_laneq_f32(vacc2x89AB, vx89AB, va0123, 2);
-    vacc3x0123 = vfmaq_laneq_f32(vacc3x0123, vx0123, va0123, 3);
-    vacc3x4567 = vfmaq_laneq_f32(vacc3x4567, vx4567, va0123, 3);
-    vacc3x89AB = vfmaq_laneq_f32(vacc3x89AB, vx89AB, va0123, 3);
-    vacc4x0123 = vfmaq_laneq_f32(vacc4x0123, vx0123, va4567, 0);
-    vacc4x4567 = vfmaq_laneq_f32(vacc4x4567, vx4567, va4567, 0);
-    vacc4x89AB = vfmaq_laneq_f32(vacc4x89AB, vx89AB, va4567, 0);
-    vacc5x0123 = vfmaq_laneq_f32(vacc5x0123, vx0123, va4567, 1);
-    vacc5x4567 = vfmaq_laneq_f32(vacc5x4567, vx4567, va4567, 1);
-    vacc5x89AB = vfmaq_laneq_f32(vacc5x89AB, vx89AB, va4567, 1);
-    vacc6x0123 = vfmaq_laneq_f32(vacc6x0123, vx0123, va4567, 2);
-    vacc6x4567 = vfmaq_laneq_f32(vacc6x4567, vx4567, va4567, 2);
-    vacc6x89AB = vfmaq_laneq_f32(vacc6x89AB, vx89AB, va4567, 2);
-    vacc7x0123 = vfmaq_laneq_f32(vacc7x0123, vx0123, va4567, 3);
-    vacc7x4567 = vfmaq_laneq_f32(vacc7x4567, vx4567, va4567, 3);
-    vacc7x89AB = vfmaq_laneq_f32(vacc7x89AB, vx89AB, va4567, 3);
-  };
-  // Two input channels per iteration, then the odd one.
+// 8x12 tile's channel loop (62 instructions per 48 fmla instead of 58); the tails run at most once
+// per block and chunk, so their call costs nothing.
+template <int NR>
+__attribute__((noinline)) void tile_8xNR(const Block& b, const float* in, size_t p) {
+  neon::Tile<kTileRows, NR> t;
+  t.set_bias(b.bias);
   const float* w = b.weights;
   const float* x0 = in + p;
   const float* x1 = x0 + b.pixels;
   const size_t step = 2 * b.pixels;
   int k = b.in_c;
   for (; k >= 2; k -= 2) {
-    fma(w, x0);
-    fma(w + kTileRows, x1);
+    t.fma(w, x0);
+    t.fma(w + kTileRows, x1);
     w += 2 * kTileRows;
     x0 += step;
     x1 += step;
   }
-  if (k != 0) fma(w, x0);
-  const float32x4_t vmin = vdupq_n_f32(b.out_min);
-  const float32x4_t vmax = vdupq_n_f32(b.out_max);
-  // Descending rows: aliased rows past the valid ones are overwritten by the valid row.
-  vst1q_f32(b.c[7] + p, neon::clamp_f32x4(vacc7x0123, vmin, vmax));
-  vst1q_f32(b.c[7] + p + 4, neon::clamp_f32x4(vacc7x4567, vmin, vmax));
-  vst1q_f32(b.c[7] + p + 8, neon::clamp_f32x4(vacc7x89AB, vmin, vmax));
-  vst1q_f32(b.c[6] + p, neon::clamp_f32x4(vacc6x0123, vmin, vmax));
-  vst1q_f32(b.c[6] + p + 4, neon::clamp_f32x4(vacc6x4567, vmin, vmax));
-  vst1q_f32(b.c[6] + p + 8, neon::clamp_f32x4(vacc6x89AB, vmin, vmax));
-  vst1q_f32(b.c[5] + p, neon::clamp_f32x4(vacc5x0123, vmin, vmax));
-  vst1q_f32(b.c[5] + p + 4, neon::clamp_f32x4(vacc5x4567, vmin, vmax));
-  vst1q_f32(b.c[5] + p + 8, neon::clamp_f32x4(vacc5x89AB, vmin, vmax));
-  vst1q_f32(b.c[4] + p, neon::clamp_f32x4(vacc4x0123, vmin, vmax));
-  vst1q_f32(b.c[4] + p + 4, neon::clamp_f32x4(vacc4x4567, vmin, vmax));
-  vst1q_f32(b.c[4] + p + 8, neon::clamp_f32x4(vacc4x89AB, vmin, vmax));
-  vst1q_f32(b.c[3] + p, neon::clamp_f32x4(vacc3x0123, vmin, vmax));
-  vst1q_f32(b.c[3] + p + 4, neon::clamp_f32x4(vacc3x4567, vmin, vmax));
-  vst1q_f32(b.c[3] + p + 8, neon::clamp_f32x4(vacc3x89AB, vmin, vmax));
-  vst1q_f32(b.c[2] + p, neon::clamp_f32x4(vacc2x0123, vmin, vmax));
-  vst1q_f32(b.c[2] + p + 4, neon::clamp_f32x4(vacc2x4567, vmin, vmax));
-  vst1q_f32(b.c[2] + p + 8, neon::clamp_f32x4(vacc2x89AB, vmin, vmax));
-  vst1q_f32(b.c[1] + p, neon::clamp_f32x4(vacc1x0123, vmin, vmax));
-  vst1q_f32(b.c[1] + p + 4, neon::clamp_f32x4(vacc1x4567, vmin, vmax));
-  vst1q_f32(b.c[1] + p + 8, neon::clamp_f32x4(vacc1x89AB, vmin, vmax));
-  vst1q_f32(b.c[0] + p, neon::clamp_f32x4(vacc0x0123, vmin, vmax));
-  vst1q_f32(b.c[0] + p + 4, neon::clamp_f32x4(vacc0x4567, vmin, vmax));
-  vst1q_f32(b.c[0] + p + 8, neon::clamp_f32x4(vacc0x89AB, vmin, vmax));
-}
-
-// 8 output channels x 8 pixels (the tail of 8-11 pixels).
-void tile_8x8(const Block& b, const float* in, size_t p) {
-  const float32x4_t vb0123 = vld1q_f32(b.bias);
-  const float32x4_t vb4567 = vld1q_f32(b.bias + 4);
-  float32x4_t vacc0x0123 = vdupq_laneq_f32(vb0123, 0), vacc0x4567 = vacc0x0123;
-  float32x4_t vacc1x0123 = vdupq_laneq_f32(vb0123, 1), vacc1x4567 = vacc1x0123;
-  float32x4_t vacc2x0123 = vdupq_laneq_f32(vb0123, 2), vacc2x4567 = vacc2x0123;
-  float32x4_t vacc3x0123 = vdupq_laneq_f32(vb0123, 3), vacc3x4567 = vacc3x0123;
-  float32x4_t vacc4x0123 = vdupq_laneq_f32(vb4567, 0), vacc4x4567 = vacc4x0123;
-  float32x4_t vacc5x0123 = vdupq_laneq_f32(vb4567, 1), vacc5x4567 = vacc5x0123;
-  float32x4_t vacc6x0123 = vdupq_laneq_f32(vb4567, 2), vacc6x4567 = vacc6x0123;
-  float32x4_t vacc7x0123 = vdupq_laneq_f32(vb4567, 3), vacc7x4567 = vacc7x0123;
-  // One input channel: 8 weights (a column of the tile) times 8 pixels (a row), fmla by lane.
-  auto fma = [&](float32x4_t va0123, float32x4_t va4567, const float* x) {
-    const float32x4_t vx0123 = vld1q_f32(x);
-    const float32x4_t vx4567 = vld1q_f32(x + 4);
-    vacc0x0123 = vfmaq_laneq_f32(vacc0x0123, vx0123, va0123, 0);
-    vacc0x4567 = vfmaq_laneq_f32(vacc0x4567, vx4567, va0123, 0);
-    vacc1x0123 = vfmaq_laneq_f32(vacc1x0123, vx0123, va0123, 1);
-    vacc1x4567 = vfmaq_laneq_f32(vacc1x4567, vx4567, va0123, 1);
-    vacc2x0123 = vfmaq_laneq_f32(vacc2x0123, vx0123, va0123, 2);
-    vacc2x4567 = vfmaq_laneq_f32(vacc2x4567, vx4567, va0123, 2);
-    vacc3x0123 = vfmaq_laneq_f32(vacc3x0123, vx0123, va0123, 3);
-    vacc3x4567 = vfmaq_laneq_f32(vacc3x4567, vx4567, va0123, 3);
-    vacc4x0123 = vfmaq_laneq_f32(vacc4x0123, vx0123, va4567, 0);
-    vacc4x4567 = vfmaq_laneq_f32(vacc4x4567, vx4567, va4567, 0);
-    vacc5x0123 = vfmaq_laneq_f32(vacc5x0123, vx0123, va4567, 1);
-    vacc5x4567 = vfmaq_laneq_f32(vacc5x4567, vx4567, va4567, 1);
-    vacc6x0123 = vfmaq_laneq_f32(vacc6x0123, vx0123, va4567, 2);
-    vacc6x4567 = vfmaq_laneq_f32(vacc6x4567, vx4567, va4567, 2);
-    vacc7x0123 = vfmaq_laneq_f32(vacc7x0123, vx0123, va4567, 3);
-    vacc7x4567 = vfmaq_laneq_f32(vacc7x4567, vx4567, va4567, 3);
-  };
-  // Two input channels per iteration (one 16-float weight load), then the odd one.
-  const float* w = b.weights;
-  const float* x0 = in + p;
-  const float* x1 = x0 + b.pixels;
-  const size_t step = 2 * b.pixels;
-  int k = b.in_c;
-  for (; k >= 2; k -= 2) {
-    const float32x4x4_t va = vld1q_f32_x4(w);
-    w += 2 * kTileRows;
-    fma(va.val[0], va.val[1], x0);
-    fma(va.val[2], va.val[3], x1);
-    x0 += step;
-    x1 += step;
-  }
-  if (k != 0) {
-    const float32x4x2_t va = vld1q_f32_x2(w);
-    fma(va.val[0], va.val[1], x0);
-  }
-  const float32x4_t vmin = vdupq_n_f32(b.out_min);
-  const float32x4_t vmax = vdupq_n_f32(b.out_max);
-  // Descending rows: aliased rows past the valid ones are overwritten by the valid row.
-  auto store = [&](int j, float32x4_t lo, float32x4_t hi) {
-    vst1q_f32(b.c[j] + p, neon::clamp_f32x4(lo, vmin, vmax));
-    vst1q_f32(b.c[j] + p + 4, neon::clamp_f32x4(hi, vmin, vmax));
-  };
-  store(7, vacc7x0123, vacc7x4567);
-  store(6, vacc6x0123, vacc6x4567);
-  store(5, vacc5x0123, vacc5x4567);
-  store(4, vacc4x0123, vacc4x4567);
-  store(3, vacc3x0123, vacc3x4567);
-  store(2, vacc2x0123, vacc2x4567);
-  store(1, vacc1x0123, vacc1x4567);
-  store(0, vacc0x0123, vacc0x4567);
-}
-
-// 8 output channels x 4 pixels (the tail of 4-7 pixels).
-void tile_8x4(const Block& b, const float* in, size_t p) {
-  const float32x4_t vb0123 = vld1q_f32(b.bias);
-  const float32x4_t vb4567 = vld1q_f32(b.bias + 4);
-  float32x4_t vacc0 = vdupq_laneq_f32(vb0123, 0), vacc1 = vdupq_laneq_f32(vb0123, 1);
-  float32x4_t vacc2 = vdupq_laneq_f32(vb0123, 2), vacc3 = vdupq_laneq_f32(vb0123, 3);
-  float32x4_t vacc4 = vdupq_laneq_f32(vb4567, 0), vacc5 = vdupq_laneq_f32(vb4567, 1);
-  float32x4_t vacc6 = vdupq_laneq_f32(vb4567, 2), vacc7 = vdupq_laneq_f32(vb4567, 3);
-  const float* w = b.weights;
-  const float* x = in + p;
-  for (int k = 0; k < b.in_c; ++k) {
-    const float32x4x2_t va = vld1q_f32_x2(w);
-    const float32x4_t vx = vld1q_f32(x);
-    w += kTileRows;
-    x += b.pixels;
-    vacc0 = vfmaq_laneq_f32(vacc0, vx, va.val[0], 0);
-    vacc1 = vfmaq_laneq_f32(vacc1, vx, va.val[0], 1);
-    vacc2 = vfmaq_laneq_f32(vacc2, vx, va.val[0], 2);
-    vacc3 = vfmaq_laneq_f32(vacc3, vx, va.val[0], 3);
-    vacc4 = vfmaq_laneq_f32(vacc4, vx, va.val[1], 0);
-    vacc5 = vfmaq_laneq_f32(vacc5, vx, va.val[1], 1);
-    vacc6 = vfmaq_laneq_f32(vacc6, vx, va.val[1], 2);
-    vacc7 = vfmaq_laneq_f32(vacc7, vx, va.val[1], 3);
-  }
-  const float32x4_t vmin = vdupq_n_f32(b.out_min);
-  const float32x4_t vmax = vdupq_n_f32(b.out_max);
-  auto store = [&](int j, float32x4_t v) { vst1q_f32(b.c[j] + p, neon::clamp_f32x4(v, vmin, vmax)); };
-  store(7, vacc7);
-  store(6, vacc6);
-  store(5, vacc5);
-  store(4, vacc4);
-  store(3, vacc3);
-  store(2, vacc2);
-  store(1, vacc1);
-  store(0, vacc0);
+  if (k != 0) t.fma(w, x0);
+  t.clamp(b.out_min, b.out_max);
+  t.store(b.c, p);
 }
 
 // 8 output channels x 1 pixel (the last 1-3): the accumulators run over output channels.
@@ -292,13 +125,13 @@ void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, co
       float* out_block = out + static_cast<size_t>(ob) * kTileRows * pixels;
       for (int j = 0; j < kTileRows; ++j) b.c[j] = neon::tile_row_ptr(out_block, b.pixels, j, valid);
       int p = p0;
-      for (; p + kMainTileCols <= end; p += kMainTileCols) tile_8x12(b, in, p);
+      for (; p + kMainTileCols <= end; p += kMainTileCols) tile_8xNR<kMainTileCols>(b, in, p);
       if (end - p >= kTileCols) {
-        tile_8x8(b, in, p);
+        tile_8xNR<kTileCols>(b, in, p);
         p += kTileCols;
       }
       if (end - p >= 4) {
-        tile_8x4(b, in, p);
+        tile_8xNR<4>(b, in, p);
         p += 4;
       }
       for (; p < end; ++p) tile_8x1(b, in, p);

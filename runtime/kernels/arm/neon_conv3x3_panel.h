@@ -24,7 +24,6 @@
 namespace xfeat::kernels::neon {
 
 constexpr int kTaps3x3 = 9;
-constexpr int kMainTileCols = 12;  // NR of the main tile: 8 x 12 outputs in 24 q registers
 
 struct PanelTiles {
   const float* panel;
@@ -42,69 +41,21 @@ struct PanelTiles {
   float out_min, out_max;
 };
 
-// One 8-channel x 12-pixel tile (the main tile: 24 accumulators, 3 loads per 24 fmla) at panel
-// column x, all columns loaded and stored (tails go through a stack tile, conv3x3_tail_tile, so
-// this code has no partial-column branch). c[j] is the output of tile row j at the tile's first
-// column (aliased past the valid rows).
-inline void conv3x3_tile_8x12(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
-                             int x) {
-  float32x4_t vacc0x0123, vacc0x4567, vacc0x89AB, vacc1x0123, vacc1x4567, vacc1x89AB, vacc2x0123, vacc2x4567;
-  float32x4_t vacc2x89AB, vacc3x0123, vacc3x4567, vacc3x89AB, vacc4x0123, vacc4x4567, vacc4x89AB, vacc5x0123;
-  float32x4_t vacc5x4567, vacc5x89AB, vacc6x0123, vacc6x4567, vacc6x89AB, vacc7x0123, vacc7x4567, vacc7x89AB;
+// One MR x NR tile (MR = 8, or 4 for a block of at most 4 valid output channels: the weights are
+// lanes 0-3 of the block's packed groups of 8, and half the multiply-adds are saved; NR = 12, the
+// main tile with 24 accumulators and 3 loads per 24 fmla, or 8 and 4 for the tails) at panel
+// column x, all columns loaded and stored (tails narrower than NR go through a stack tile,
+// conv3x3_tail_tile, so this code has no partial-column branch). c[j] is the output of tile row j
+// at the tile's first column (aliased past the valid rows). Called through conv3x3_tile.
+template <int MR, int NR>
+inline void conv3x3_tile_body(const PanelTiles& p, const float* w_block, const float* bias,
+                              float* const c[kTileRows], int x) {
+  Tile<MR, NR> t;
   if (p.first) {
-    const float32x4_t vb0123 = vld1q_f32(bias);
-    const float32x4_t vb4567 = vld1q_f32(bias + 4);
-    vacc0x0123 = vacc0x4567 = vacc0x89AB = vdupq_laneq_f32(vb0123, 0);
-    vacc1x0123 = vacc1x4567 = vacc1x89AB = vdupq_laneq_f32(vb0123, 1);
-    vacc2x0123 = vacc2x4567 = vacc2x89AB = vdupq_laneq_f32(vb0123, 2);
-    vacc3x0123 = vacc3x4567 = vacc3x89AB = vdupq_laneq_f32(vb0123, 3);
-    vacc4x0123 = vacc4x4567 = vacc4x89AB = vdupq_laneq_f32(vb4567, 0);
-    vacc5x0123 = vacc5x4567 = vacc5x89AB = vdupq_laneq_f32(vb4567, 1);
-    vacc6x0123 = vacc6x4567 = vacc6x89AB = vdupq_laneq_f32(vb4567, 2);
-    vacc7x0123 = vacc7x4567 = vacc7x89AB = vdupq_laneq_f32(vb4567, 3);
+    t.set_bias(bias);
   } else {  // a later chunk: continue the partial sums in out
-    vacc0x0123 = vld1q_f32(c[0]), vacc0x4567 = vld1q_f32(c[0] + 4), vacc0x89AB = vld1q_f32(c[0] + 8);
-    vacc1x0123 = vld1q_f32(c[1]), vacc1x4567 = vld1q_f32(c[1] + 4), vacc1x89AB = vld1q_f32(c[1] + 8);
-    vacc2x0123 = vld1q_f32(c[2]), vacc2x4567 = vld1q_f32(c[2] + 4), vacc2x89AB = vld1q_f32(c[2] + 8);
-    vacc3x0123 = vld1q_f32(c[3]), vacc3x4567 = vld1q_f32(c[3] + 4), vacc3x89AB = vld1q_f32(c[3] + 8);
-    vacc4x0123 = vld1q_f32(c[4]), vacc4x4567 = vld1q_f32(c[4] + 4), vacc4x89AB = vld1q_f32(c[4] + 8);
-    vacc5x0123 = vld1q_f32(c[5]), vacc5x4567 = vld1q_f32(c[5] + 4), vacc5x89AB = vld1q_f32(c[5] + 8);
-    vacc6x0123 = vld1q_f32(c[6]), vacc6x4567 = vld1q_f32(c[6] + 4), vacc6x89AB = vld1q_f32(c[6] + 8);
-    vacc7x0123 = vld1q_f32(c[7]), vacc7x4567 = vld1q_f32(c[7] + 4), vacc7x89AB = vld1q_f32(c[7] + 8);
+    t.load(c, 0);
   }
-
-  // One tap: 8 weights (a column of the tile) times 12 pixels (a row), fmla by lane.
-  auto tap = [&](const float* w, const float* in) {
-    const float32x4_t va0123 = vld1q_f32(w);
-    const float32x4_t va4567 = vld1q_f32(w + 4);
-    const float32x4_t vx0123 = vld1q_f32(in);
-    const float32x4_t vx4567 = vld1q_f32(in + 4);
-    const float32x4_t vx89AB = vld1q_f32(in + 8);
-    vacc0x0123 = vfmaq_laneq_f32(vacc0x0123, vx0123, va0123, 0);
-    vacc0x4567 = vfmaq_laneq_f32(vacc0x4567, vx4567, va0123, 0);
-    vacc0x89AB = vfmaq_laneq_f32(vacc0x89AB, vx89AB, va0123, 0);
-    vacc1x0123 = vfmaq_laneq_f32(vacc1x0123, vx0123, va0123, 1);
-    vacc1x4567 = vfmaq_laneq_f32(vacc1x4567, vx4567, va0123, 1);
-    vacc1x89AB = vfmaq_laneq_f32(vacc1x89AB, vx89AB, va0123, 1);
-    vacc2x0123 = vfmaq_laneq_f32(vacc2x0123, vx0123, va0123, 2);
-    vacc2x4567 = vfmaq_laneq_f32(vacc2x4567, vx4567, va0123, 2);
-    vacc2x89AB = vfmaq_laneq_f32(vacc2x89AB, vx89AB, va0123, 2);
-    vacc3x0123 = vfmaq_laneq_f32(vacc3x0123, vx0123, va0123, 3);
-    vacc3x4567 = vfmaq_laneq_f32(vacc3x4567, vx4567, va0123, 3);
-    vacc3x89AB = vfmaq_laneq_f32(vacc3x89AB, vx89AB, va0123, 3);
-    vacc4x0123 = vfmaq_laneq_f32(vacc4x0123, vx0123, va4567, 0);
-    vacc4x4567 = vfmaq_laneq_f32(vacc4x4567, vx4567, va4567, 0);
-    vacc4x89AB = vfmaq_laneq_f32(vacc4x89AB, vx89AB, va4567, 0);
-    vacc5x0123 = vfmaq_laneq_f32(vacc5x0123, vx0123, va4567, 1);
-    vacc5x4567 = vfmaq_laneq_f32(vacc5x4567, vx4567, va4567, 1);
-    vacc5x89AB = vfmaq_laneq_f32(vacc5x89AB, vx89AB, va4567, 1);
-    vacc6x0123 = vfmaq_laneq_f32(vacc6x0123, vx0123, va4567, 2);
-    vacc6x4567 = vfmaq_laneq_f32(vacc6x4567, vx4567, va4567, 2);
-    vacc6x89AB = vfmaq_laneq_f32(vacc6x89AB, vx89AB, va4567, 2);
-    vacc7x0123 = vfmaq_laneq_f32(vacc7x0123, vx0123, va4567, 3);
-    vacc7x4567 = vfmaq_laneq_f32(vacc7x4567, vx4567, va4567, 3);
-    vacc7x89AB = vfmaq_laneq_f32(vacc7x89AB, vx89AB, va4567, 3);
-  };
   // One pointer per tap column, each stepping a panel row; weights step 3 taps of a block of 8.
   const float* x0 = p.panel + x;
   const float* x1 = x0 + p.off1;
@@ -112,420 +63,56 @@ inline void conv3x3_tile_8x12(const PanelTiles& p, const float* w_block, const f
   const float* w = w_block;
   const size_t span = p.span;
   for (int r = p.rows; r != 0; --r) {
-    tap(w, x0);
-    tap(w + kTileRows, x1);
-    tap(w + 2 * kTileRows, x2);
+    t.fma(w, x0);
+    t.fma(w + kTileRows, x1);
+    t.fma(w + 2 * kTileRows, x2);
     w += 3 * kTileRows;
     x0 += span;
     x1 += span;
     x2 += span;
   }
-
-  if (p.last) {
-    // Made here, not before the loop, which needs all but a few of the 32 vector registers.
-    const float32x4_t vmin = vdupq_n_f32(p.out_min);
-    const float32x4_t vmax = vdupq_n_f32(p.out_max);
-    auto clamp = [&](float32x4_t& v) { v = clamp_f32x4(v, vmin, vmax); };
-    clamp(vacc0x0123), clamp(vacc0x4567), clamp(vacc0x89AB);
-    clamp(vacc1x0123), clamp(vacc1x4567), clamp(vacc1x89AB);
-    clamp(vacc2x0123), clamp(vacc2x4567), clamp(vacc2x89AB);
-    clamp(vacc3x0123), clamp(vacc3x4567), clamp(vacc3x89AB);
-    clamp(vacc4x0123), clamp(vacc4x4567), clamp(vacc4x89AB);
-    clamp(vacc5x0123), clamp(vacc5x4567), clamp(vacc5x89AB);
-    clamp(vacc6x0123), clamp(vacc6x4567), clamp(vacc6x89AB);
-    clamp(vacc7x0123), clamp(vacc7x4567), clamp(vacc7x89AB);
-  }
-  // Descending rows: aliased rows past the valid ones are overwritten by the valid row.
-  vst1q_f32(c[7], vacc7x0123), vst1q_f32(c[7] + 4, vacc7x4567), vst1q_f32(c[7] + 8, vacc7x89AB);
-  vst1q_f32(c[6], vacc6x0123), vst1q_f32(c[6] + 4, vacc6x4567), vst1q_f32(c[6] + 8, vacc6x89AB);
-  vst1q_f32(c[5], vacc5x0123), vst1q_f32(c[5] + 4, vacc5x4567), vst1q_f32(c[5] + 8, vacc5x89AB);
-  vst1q_f32(c[4], vacc4x0123), vst1q_f32(c[4] + 4, vacc4x4567), vst1q_f32(c[4] + 8, vacc4x89AB);
-  vst1q_f32(c[3], vacc3x0123), vst1q_f32(c[3] + 4, vacc3x4567), vst1q_f32(c[3] + 8, vacc3x89AB);
-  vst1q_f32(c[2], vacc2x0123), vst1q_f32(c[2] + 4, vacc2x4567), vst1q_f32(c[2] + 8, vacc2x89AB);
-  vst1q_f32(c[1], vacc1x0123), vst1q_f32(c[1] + 4, vacc1x4567), vst1q_f32(c[1] + 8, vacc1x89AB);
-  vst1q_f32(c[0], vacc0x0123), vst1q_f32(c[0] + 4, vacc0x4567), vst1q_f32(c[0] + 8, vacc0x89AB);
+  if (p.last) t.clamp(p.out_min, p.out_max);
+  t.store(c, 0);
 }
 
-// The same 8 x 8 and 8 x 4: the tail tiles of 5-8 and 1-4 columns.
-inline void conv3x3_tile_8x8(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
-                             int x) {
-  float32x4_t vacc0x0123, vacc0x4567, vacc1x0123, vacc1x4567, vacc2x0123, vacc2x4567, vacc3x0123, vacc3x4567;
-  float32x4_t vacc4x0123, vacc4x4567, vacc5x0123, vacc5x4567, vacc6x0123, vacc6x4567, vacc7x0123, vacc7x4567;
-  if (p.first) {
-    const float32x4_t vb0123 = vld1q_f32(bias);
-    const float32x4_t vb4567 = vld1q_f32(bias + 4);
-    vacc0x0123 = vacc0x4567 = vdupq_laneq_f32(vb0123, 0);
-    vacc1x0123 = vacc1x4567 = vdupq_laneq_f32(vb0123, 1);
-    vacc2x0123 = vacc2x4567 = vdupq_laneq_f32(vb0123, 2);
-    vacc3x0123 = vacc3x4567 = vdupq_laneq_f32(vb0123, 3);
-    vacc4x0123 = vacc4x4567 = vdupq_laneq_f32(vb4567, 0);
-    vacc5x0123 = vacc5x4567 = vdupq_laneq_f32(vb4567, 1);
-    vacc6x0123 = vacc6x4567 = vdupq_laneq_f32(vb4567, 2);
-    vacc7x0123 = vacc7x4567 = vdupq_laneq_f32(vb4567, 3);
-  } else {  // a later chunk: continue the partial sums in out
-    vacc0x0123 = vld1q_f32(c[0]), vacc0x4567 = vld1q_f32(c[0] + 4);
-    vacc1x0123 = vld1q_f32(c[1]), vacc1x4567 = vld1q_f32(c[1] + 4);
-    vacc2x0123 = vld1q_f32(c[2]), vacc2x4567 = vld1q_f32(c[2] + 4);
-    vacc3x0123 = vld1q_f32(c[3]), vacc3x4567 = vld1q_f32(c[3] + 4);
-    vacc4x0123 = vld1q_f32(c[4]), vacc4x4567 = vld1q_f32(c[4] + 4);
-    vacc5x0123 = vld1q_f32(c[5]), vacc5x4567 = vld1q_f32(c[5] + 4);
-    vacc6x0123 = vld1q_f32(c[6]), vacc6x4567 = vld1q_f32(c[6] + 4);
-    vacc7x0123 = vld1q_f32(c[7]), vacc7x4567 = vld1q_f32(c[7] + 4);
-  }
-
-  // One tap: 8 weights (a column of the tile) times 8 pixels (a row), fmla by lane.
-  auto tap = [&](const float* w, const float* in) {
-    const float32x4_t va0123 = vld1q_f32(w);
-    const float32x4_t va4567 = vld1q_f32(w + 4);
-    const float32x4_t vx0123 = vld1q_f32(in);
-    const float32x4_t vx4567 = vld1q_f32(in + 4);
-    vacc0x0123 = vfmaq_laneq_f32(vacc0x0123, vx0123, va0123, 0);
-    vacc0x4567 = vfmaq_laneq_f32(vacc0x4567, vx4567, va0123, 0);
-    vacc1x0123 = vfmaq_laneq_f32(vacc1x0123, vx0123, va0123, 1);
-    vacc1x4567 = vfmaq_laneq_f32(vacc1x4567, vx4567, va0123, 1);
-    vacc2x0123 = vfmaq_laneq_f32(vacc2x0123, vx0123, va0123, 2);
-    vacc2x4567 = vfmaq_laneq_f32(vacc2x4567, vx4567, va0123, 2);
-    vacc3x0123 = vfmaq_laneq_f32(vacc3x0123, vx0123, va0123, 3);
-    vacc3x4567 = vfmaq_laneq_f32(vacc3x4567, vx4567, va0123, 3);
-    vacc4x0123 = vfmaq_laneq_f32(vacc4x0123, vx0123, va4567, 0);
-    vacc4x4567 = vfmaq_laneq_f32(vacc4x4567, vx4567, va4567, 0);
-    vacc5x0123 = vfmaq_laneq_f32(vacc5x0123, vx0123, va4567, 1);
-    vacc5x4567 = vfmaq_laneq_f32(vacc5x4567, vx4567, va4567, 1);
-    vacc6x0123 = vfmaq_laneq_f32(vacc6x0123, vx0123, va4567, 2);
-    vacc6x4567 = vfmaq_laneq_f32(vacc6x4567, vx4567, va4567, 2);
-    vacc7x0123 = vfmaq_laneq_f32(vacc7x0123, vx0123, va4567, 3);
-    vacc7x4567 = vfmaq_laneq_f32(vacc7x4567, vx4567, va4567, 3);
-  };
-  // One pointer per tap column, each stepping a panel row; weights step 3 taps of a block of 8.
-  const float* x0 = p.panel + x;
-  const float* x1 = x0 + p.off1;
-  const float* x2 = x0 + p.off2;
-  const float* w = w_block;
-  const size_t span = p.span;
-  for (int r = p.rows; r != 0; --r) {
-    tap(w, x0);
-    tap(w + kTileRows, x1);
-    tap(w + 2 * kTileRows, x2);
-    w += 3 * kTileRows;
-    x0 += span;
-    x1 += span;
-    x2 += span;
-  }
-
-  if (p.last) {
-    // Made here, not before the loop, which needs all but a few of the 32 vector registers.
-    const float32x4_t vmin = vdupq_n_f32(p.out_min);
-    const float32x4_t vmax = vdupq_n_f32(p.out_max);
-    auto clamp = [&](float32x4_t& v) { v = clamp_f32x4(v, vmin, vmax); };
-    clamp(vacc0x0123), clamp(vacc0x4567);
-    clamp(vacc1x0123), clamp(vacc1x4567);
-    clamp(vacc2x0123), clamp(vacc2x4567);
-    clamp(vacc3x0123), clamp(vacc3x4567);
-    clamp(vacc4x0123), clamp(vacc4x4567);
-    clamp(vacc5x0123), clamp(vacc5x4567);
-    clamp(vacc6x0123), clamp(vacc6x4567);
-    clamp(vacc7x0123), clamp(vacc7x4567);
-  }
-  // Descending rows: aliased rows past the valid ones are overwritten by the valid row.
-  vst1q_f32(c[7], vacc7x0123), vst1q_f32(c[7] + 4, vacc7x4567);
-  vst1q_f32(c[6], vacc6x0123), vst1q_f32(c[6] + 4, vacc6x4567);
-  vst1q_f32(c[5], vacc5x0123), vst1q_f32(c[5] + 4, vacc5x4567);
-  vst1q_f32(c[4], vacc4x0123), vst1q_f32(c[4] + 4, vacc4x4567);
-  vst1q_f32(c[3], vacc3x0123), vst1q_f32(c[3] + 4, vacc3x4567);
-  vst1q_f32(c[2], vacc2x0123), vst1q_f32(c[2] + 4, vacc2x4567);
-  vst1q_f32(c[1], vacc1x0123), vst1q_f32(c[1] + 4, vacc1x4567);
-  vst1q_f32(c[0], vacc0x0123), vst1q_f32(c[0] + 4, vacc0x4567);
+// The 8-row tiles, never inlined: inlined into the block loop, the 8x12 tile's loop gets 4 vector
+// moves (91 instructions per 72 fmla instead of 87).
+template <int NR>
+__attribute__((noinline, flatten)) void conv3x3_tile_8rows(const PanelTiles& p, const float* w_block,
+                                                           const float* bias, float* const c[kTileRows], int x) {
+  conv3x3_tile_body<kTileRows, NR>(p, w_block, bias, c, x);
 }
 
-inline void conv3x3_tile_8x4(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
-                             int x) {
-  float32x4_t vacc0, vacc1, vacc2, vacc3, vacc4, vacc5, vacc6, vacc7;
-  if (p.first) {
-    const float32x4_t vb0123 = vld1q_f32(bias);
-    const float32x4_t vb4567 = vld1q_f32(bias + 4);
-    vacc0 = vdupq_laneq_f32(vb0123, 0);
-    vacc1 = vdupq_laneq_f32(vb0123, 1);
-    vacc2 = vdupq_laneq_f32(vb0123, 2);
-    vacc3 = vdupq_laneq_f32(vb0123, 3);
-    vacc4 = vdupq_laneq_f32(vb4567, 0);
-    vacc5 = vdupq_laneq_f32(vb4567, 1);
-    vacc6 = vdupq_laneq_f32(vb4567, 2);
-    vacc7 = vdupq_laneq_f32(vb4567, 3);
-  } else {  // a later chunk: continue the partial sums in out
-    vacc0 = vld1q_f32(c[0]);
-    vacc1 = vld1q_f32(c[1]);
-    vacc2 = vld1q_f32(c[2]);
-    vacc3 = vld1q_f32(c[3]);
-    vacc4 = vld1q_f32(c[4]);
-    vacc5 = vld1q_f32(c[5]);
-    vacc6 = vld1q_f32(c[6]);
-    vacc7 = vld1q_f32(c[7]);
+// The MR x NR tile: 8-row tiles out of line, 4-row ones where GCC inlines them (4x12 in the
+// block loop, 4x4 everywhere: their loops need few registers, and block1.0's 4 output channels run
+// 4x12 tiles over the whole frame, where a call costs ~26 instructions per tile, 0.1% of the
+// extraction).
+template <int MR, int NR>
+inline void conv3x3_tile(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
+                         int x) {
+  if constexpr (MR == kTileRows) {
+    conv3x3_tile_8rows<NR>(p, w_block, bias, c, x);
+  } else {
+    conv3x3_tile_body<MR, NR>(p, w_block, bias, c, x);
   }
-
-  // One tap: 8 weights (a column of the tile) times 4 pixels (a row), fmla by lane.
-  auto tap = [&](const float* w, const float* in) {
-    const float32x4_t va0123 = vld1q_f32(w);
-    const float32x4_t va4567 = vld1q_f32(w + 4);
-    const float32x4_t vx0123 = vld1q_f32(in);
-    vacc0 = vfmaq_laneq_f32(vacc0, vx0123, va0123, 0);
-    vacc1 = vfmaq_laneq_f32(vacc1, vx0123, va0123, 1);
-    vacc2 = vfmaq_laneq_f32(vacc2, vx0123, va0123, 2);
-    vacc3 = vfmaq_laneq_f32(vacc3, vx0123, va0123, 3);
-    vacc4 = vfmaq_laneq_f32(vacc4, vx0123, va4567, 0);
-    vacc5 = vfmaq_laneq_f32(vacc5, vx0123, va4567, 1);
-    vacc6 = vfmaq_laneq_f32(vacc6, vx0123, va4567, 2);
-    vacc7 = vfmaq_laneq_f32(vacc7, vx0123, va4567, 3);
-  };
-  // One pointer per tap column, each stepping a panel row; weights step 3 taps of a block of 8.
-  const float* x0 = p.panel + x;
-  const float* x1 = x0 + p.off1;
-  const float* x2 = x0 + p.off2;
-  const float* w = w_block;
-  const size_t span = p.span;
-  for (int r = p.rows; r != 0; --r) {
-    tap(w, x0);
-    tap(w + kTileRows, x1);
-    tap(w + 2 * kTileRows, x2);
-    w += 3 * kTileRows;
-    x0 += span;
-    x1 += span;
-    x2 += span;
-  }
-
-  if (p.last) {
-    // Made here, not before the loop, which needs all but a few of the 32 vector registers.
-    const float32x4_t vmin = vdupq_n_f32(p.out_min);
-    const float32x4_t vmax = vdupq_n_f32(p.out_max);
-    auto clamp = [&](float32x4_t& v) { v = clamp_f32x4(v, vmin, vmax); };
-    clamp(vacc0);
-    clamp(vacc1);
-    clamp(vacc2);
-    clamp(vacc3);
-    clamp(vacc4);
-    clamp(vacc5);
-    clamp(vacc6);
-    clamp(vacc7);
-  }
-  // Descending rows: aliased rows past the valid ones are overwritten by the valid row.
-  vst1q_f32(c[7], vacc7);
-  vst1q_f32(c[6], vacc6);
-  vst1q_f32(c[5], vacc5);
-  vst1q_f32(c[4], vacc4);
-  vst1q_f32(c[3], vacc3);
-  vst1q_f32(c[2], vacc2);
-  vst1q_f32(c[1], vacc1);
-  vst1q_f32(c[0], vacc0);
 }
 
-// 4-channel tiles for a block with at most 4 valid output channels (a layer with 4 outputs, or the
-// last block when out_c % 8 is 1-4): the weights are lanes 0-3 of the block's packed groups of 8,
-// and half the multiply-adds of an 8-row tile are saved.
-inline void conv3x3_tile_4x12(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
-                             int x) {
-  float32x4_t vacc0x0123, vacc0x4567, vacc0x89AB, vacc1x0123, vacc1x4567, vacc1x89AB, vacc2x0123, vacc2x4567;
-  float32x4_t vacc2x89AB, vacc3x0123, vacc3x4567, vacc3x89AB;
-  if (p.first) {
-    const float32x4_t vb0123 = vld1q_f32(bias);
-    vacc0x0123 = vacc0x4567 = vacc0x89AB = vdupq_laneq_f32(vb0123, 0);
-    vacc1x0123 = vacc1x4567 = vacc1x89AB = vdupq_laneq_f32(vb0123, 1);
-    vacc2x0123 = vacc2x4567 = vacc2x89AB = vdupq_laneq_f32(vb0123, 2);
-    vacc3x0123 = vacc3x4567 = vacc3x89AB = vdupq_laneq_f32(vb0123, 3);
-  } else {  // a later chunk: continue the partial sums in out
-    vacc0x0123 = vld1q_f32(c[0]), vacc0x4567 = vld1q_f32(c[0] + 4), vacc0x89AB = vld1q_f32(c[0] + 8);
-    vacc1x0123 = vld1q_f32(c[1]), vacc1x4567 = vld1q_f32(c[1] + 4), vacc1x89AB = vld1q_f32(c[1] + 8);
-    vacc2x0123 = vld1q_f32(c[2]), vacc2x4567 = vld1q_f32(c[2] + 4), vacc2x89AB = vld1q_f32(c[2] + 8);
-    vacc3x0123 = vld1q_f32(c[3]), vacc3x4567 = vld1q_f32(c[3] + 4), vacc3x89AB = vld1q_f32(c[3] + 8);
-  }
-
-  // One tap: 4 weights (a column of the tile) times 12 pixels (a row), fmla by lane.
-  auto tap = [&](const float* w, const float* in) {
-    const float32x4_t va0123 = vld1q_f32(w);
-    const float32x4_t vx0123 = vld1q_f32(in);
-    const float32x4_t vx4567 = vld1q_f32(in + 4);
-    const float32x4_t vx89AB = vld1q_f32(in + 8);
-    vacc0x0123 = vfmaq_laneq_f32(vacc0x0123, vx0123, va0123, 0);
-    vacc0x4567 = vfmaq_laneq_f32(vacc0x4567, vx4567, va0123, 0);
-    vacc0x89AB = vfmaq_laneq_f32(vacc0x89AB, vx89AB, va0123, 0);
-    vacc1x0123 = vfmaq_laneq_f32(vacc1x0123, vx0123, va0123, 1);
-    vacc1x4567 = vfmaq_laneq_f32(vacc1x4567, vx4567, va0123, 1);
-    vacc1x89AB = vfmaq_laneq_f32(vacc1x89AB, vx89AB, va0123, 1);
-    vacc2x0123 = vfmaq_laneq_f32(vacc2x0123, vx0123, va0123, 2);
-    vacc2x4567 = vfmaq_laneq_f32(vacc2x4567, vx4567, va0123, 2);
-    vacc2x89AB = vfmaq_laneq_f32(vacc2x89AB, vx89AB, va0123, 2);
-    vacc3x0123 = vfmaq_laneq_f32(vacc3x0123, vx0123, va0123, 3);
-    vacc3x4567 = vfmaq_laneq_f32(vacc3x4567, vx4567, va0123, 3);
-    vacc3x89AB = vfmaq_laneq_f32(vacc3x89AB, vx89AB, va0123, 3);
-  };
-  // One pointer per tap column, each stepping a panel row; weights step 3 taps of a block of 8.
-  const float* x0 = p.panel + x;
-  const float* x1 = x0 + p.off1;
-  const float* x2 = x0 + p.off2;
-  const float* w = w_block;
-  const size_t span = p.span;
-  for (int r = p.rows; r != 0; --r) {
-    tap(w, x0);
-    tap(w + kTileRows, x1);
-    tap(w + 2 * kTileRows, x2);
-    w += 3 * kTileRows;
-    x0 += span;
-    x1 += span;
-    x2 += span;
-  }
-
-  if (p.last) {
-    // Made here, not before the loop, which needs all but a few of the 32 vector registers.
-    const float32x4_t vmin = vdupq_n_f32(p.out_min);
-    const float32x4_t vmax = vdupq_n_f32(p.out_max);
-    auto clamp = [&](float32x4_t& v) { v = clamp_f32x4(v, vmin, vmax); };
-    clamp(vacc0x0123), clamp(vacc0x4567), clamp(vacc0x89AB);
-    clamp(vacc1x0123), clamp(vacc1x4567), clamp(vacc1x89AB);
-    clamp(vacc2x0123), clamp(vacc2x4567), clamp(vacc2x89AB);
-    clamp(vacc3x0123), clamp(vacc3x4567), clamp(vacc3x89AB);
-  }
-  // Descending rows: aliased rows past the valid ones are overwritten by the valid row.
-  vst1q_f32(c[3], vacc3x0123), vst1q_f32(c[3] + 4, vacc3x4567), vst1q_f32(c[3] + 8, vacc3x89AB);
-  vst1q_f32(c[2], vacc2x0123), vst1q_f32(c[2] + 4, vacc2x4567), vst1q_f32(c[2] + 8, vacc2x89AB);
-  vst1q_f32(c[1], vacc1x0123), vst1q_f32(c[1] + 4, vacc1x4567), vst1q_f32(c[1] + 8, vacc1x89AB);
-  vst1q_f32(c[0], vacc0x0123), vst1q_f32(c[0] + 4, vacc0x4567), vst1q_f32(c[0] + 8, vacc0x89AB);
-}
-
-inline void conv3x3_tile_4x8(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
-                             int x) {
-  float32x4_t vacc0x0123, vacc0x4567, vacc1x0123, vacc1x4567, vacc2x0123, vacc2x4567, vacc3x0123, vacc3x4567;
-  if (p.first) {
-    const float32x4_t vb0123 = vld1q_f32(bias);
-    vacc0x0123 = vacc0x4567 = vdupq_laneq_f32(vb0123, 0);
-    vacc1x0123 = vacc1x4567 = vdupq_laneq_f32(vb0123, 1);
-    vacc2x0123 = vacc2x4567 = vdupq_laneq_f32(vb0123, 2);
-    vacc3x0123 = vacc3x4567 = vdupq_laneq_f32(vb0123, 3);
-  } else {  // a later chunk: continue the partial sums in out
-    vacc0x0123 = vld1q_f32(c[0]), vacc0x4567 = vld1q_f32(c[0] + 4);
-    vacc1x0123 = vld1q_f32(c[1]), vacc1x4567 = vld1q_f32(c[1] + 4);
-    vacc2x0123 = vld1q_f32(c[2]), vacc2x4567 = vld1q_f32(c[2] + 4);
-    vacc3x0123 = vld1q_f32(c[3]), vacc3x4567 = vld1q_f32(c[3] + 4);
-  }
-
-  // One tap: 4 weights (a column of the tile) times 8 pixels (a row), fmla by lane.
-  auto tap = [&](const float* w, const float* in) {
-    const float32x4_t va0123 = vld1q_f32(w);
-    const float32x4_t vx0123 = vld1q_f32(in);
-    const float32x4_t vx4567 = vld1q_f32(in + 4);
-    vacc0x0123 = vfmaq_laneq_f32(vacc0x0123, vx0123, va0123, 0);
-    vacc0x4567 = vfmaq_laneq_f32(vacc0x4567, vx4567, va0123, 0);
-    vacc1x0123 = vfmaq_laneq_f32(vacc1x0123, vx0123, va0123, 1);
-    vacc1x4567 = vfmaq_laneq_f32(vacc1x4567, vx4567, va0123, 1);
-    vacc2x0123 = vfmaq_laneq_f32(vacc2x0123, vx0123, va0123, 2);
-    vacc2x4567 = vfmaq_laneq_f32(vacc2x4567, vx4567, va0123, 2);
-    vacc3x0123 = vfmaq_laneq_f32(vacc3x0123, vx0123, va0123, 3);
-    vacc3x4567 = vfmaq_laneq_f32(vacc3x4567, vx4567, va0123, 3);
-  };
-  // One pointer per tap column, each stepping a panel row; weights step 3 taps of a block of 8.
-  const float* x0 = p.panel + x;
-  const float* x1 = x0 + p.off1;
-  const float* x2 = x0 + p.off2;
-  const float* w = w_block;
-  const size_t span = p.span;
-  for (int r = p.rows; r != 0; --r) {
-    tap(w, x0);
-    tap(w + kTileRows, x1);
-    tap(w + 2 * kTileRows, x2);
-    w += 3 * kTileRows;
-    x0 += span;
-    x1 += span;
-    x2 += span;
-  }
-
-  if (p.last) {
-    // Made here, not before the loop, which needs all but a few of the 32 vector registers.
-    const float32x4_t vmin = vdupq_n_f32(p.out_min);
-    const float32x4_t vmax = vdupq_n_f32(p.out_max);
-    auto clamp = [&](float32x4_t& v) { v = clamp_f32x4(v, vmin, vmax); };
-    clamp(vacc0x0123), clamp(vacc0x4567);
-    clamp(vacc1x0123), clamp(vacc1x4567);
-    clamp(vacc2x0123), clamp(vacc2x4567);
-    clamp(vacc3x0123), clamp(vacc3x4567);
-  }
-  // Descending rows: aliased rows past the valid ones are overwritten by the valid row.
-  vst1q_f32(c[3], vacc3x0123), vst1q_f32(c[3] + 4, vacc3x4567);
-  vst1q_f32(c[2], vacc2x0123), vst1q_f32(c[2] + 4, vacc2x4567);
-  vst1q_f32(c[1], vacc1x0123), vst1q_f32(c[1] + 4, vacc1x4567);
-  vst1q_f32(c[0], vacc0x0123), vst1q_f32(c[0] + 4, vacc0x4567);
-}
-
-inline void conv3x3_tile_4x4(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
-                             int x) {
-  float32x4_t vacc0, vacc1, vacc2, vacc3;
-  if (p.first) {
-    const float32x4_t vb0123 = vld1q_f32(bias);
-    vacc0 = vdupq_laneq_f32(vb0123, 0);
-    vacc1 = vdupq_laneq_f32(vb0123, 1);
-    vacc2 = vdupq_laneq_f32(vb0123, 2);
-    vacc3 = vdupq_laneq_f32(vb0123, 3);
-  } else {  // a later chunk: continue the partial sums in out
-    vacc0 = vld1q_f32(c[0]);
-    vacc1 = vld1q_f32(c[1]);
-    vacc2 = vld1q_f32(c[2]);
-    vacc3 = vld1q_f32(c[3]);
-  }
-
-  // One tap: 4 weights (a column of the tile) times 4 pixels (a row), fmla by lane.
-  auto tap = [&](const float* w, const float* in) {
-    const float32x4_t va0123 = vld1q_f32(w);
-    const float32x4_t vx0123 = vld1q_f32(in);
-    vacc0 = vfmaq_laneq_f32(vacc0, vx0123, va0123, 0);
-    vacc1 = vfmaq_laneq_f32(vacc1, vx0123, va0123, 1);
-    vacc2 = vfmaq_laneq_f32(vacc2, vx0123, va0123, 2);
-    vacc3 = vfmaq_laneq_f32(vacc3, vx0123, va0123, 3);
-  };
-  // One pointer per tap column, each stepping a panel row; weights step 3 taps of a block of 8.
-  const float* x0 = p.panel + x;
-  const float* x1 = x0 + p.off1;
-  const float* x2 = x0 + p.off2;
-  const float* w = w_block;
-  const size_t span = p.span;
-  for (int r = p.rows; r != 0; --r) {
-    tap(w, x0);
-    tap(w + kTileRows, x1);
-    tap(w + 2 * kTileRows, x2);
-    w += 3 * kTileRows;
-    x0 += span;
-    x1 += span;
-    x2 += span;
-  }
-
-  if (p.last) {
-    // Made here, not before the loop, which needs all but a few of the 32 vector registers.
-    const float32x4_t vmin = vdupq_n_f32(p.out_min);
-    const float32x4_t vmax = vdupq_n_f32(p.out_max);
-    auto clamp = [&](float32x4_t& v) { v = clamp_f32x4(v, vmin, vmax); };
-    clamp(vacc0);
-    clamp(vacc1);
-    clamp(vacc2);
-    clamp(vacc3);
-  }
-  // Descending rows: aliased rows past the valid ones are overwritten by the valid row.
-  vst1q_f32(c[3], vacc3);
-  vst1q_f32(c[2], vacc2);
-  vst1q_f32(c[1], vacc1);
-  vst1q_f32(c[0], vacc0);
-}
-
-// A last tile of n columns narrower than the tile kernel's `width` (`rows` = its 8 or 4 rows): the
-// kernel runs on a stack tile (the partial sums copied in first for a later chunk) and n columns
-// are copied out, rows in descending order (aliasing, see tile_row_ptr).
-template <typename TileKernel>
+// A last tile of n columns narrower than NR: the MR x NR tile runs on a stack tile (the partial
+// sums copied in first for a later chunk) and n columns are copied out, rows in descending order
+// (aliasing, see tile_row_ptr).
+template <int MR, int NR>
 inline void conv3x3_tail_tile(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
-                              int x, int n, int width, int rows, TileKernel kernel) {
-  assert(n > 0 && n < width && width <= kMainTileCols);
-  (void)width;
+                              int x, int n) {
+  static_assert(NR <= kMainTileCols, "the stack tile holds the main tile");
+  assert(n > 0 && n < NR);
   alignas(16) float tile[kTileRows][kMainTileCols] = {};
   float* const t[kTileRows] = {tile[0], tile[1], tile[2], tile[3], tile[4], tile[5], tile[6], tile[7]};
   if (!p.first) {
-    for (int j = 0; j < rows; ++j)
+    for (int j = 0; j < MR; ++j)
       for (int i = 0; i < n; ++i) tile[j][i] = c[j][x + i];
   }
-  kernel(p, w_block, bias, t, x);
-  for (int j = rows - 1; j >= 0; --j)
+  conv3x3_tile<MR, NR>(p, w_block, bias, t, x);
+  for (int j = MR - 1; j >= 0; --j)
     for (int i = 0; i < n; ++i) c[j][x + i] = tile[j][i];
 }
 
@@ -538,32 +125,35 @@ constexpr int panel_tile_cols(int cols) {
   return cols / kMainTileCols * kMainTileCols + tail_tile_cols(cols % kMainTileCols);
 }
 
-// One block's tiles of a segment: `rows`-row main tiles of 12 columns, then the tail (see
-// conv3x3_panel_tiles). `at(x)` gives the block's output rows at column x.
-template <int rows, typename At, typename Main, typename Tile8, typename Tile4>
+// The last `tail` (1..11) columns of a block at column x as one MR x NR tile, NR >= tail: in place
+// when exactly NR, else through the stack tile. `at(x)` gives the block's output rows at column x.
+template <int MR, int NR, typename At>
+inline void conv3x3_last_tile(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
+                              At at, int x, int tail) {
+  if (tail == NR) {
+    conv3x3_tile<MR, NR>(p, w_block, bias, at(x), x);
+  } else {
+    conv3x3_tail_tile<MR, NR>(p, w_block, bias, c, x, tail);
+  }
+}
+
+// One block's tiles of a segment: MR-row main tiles of 12 columns, then the tail (see
+// conv3x3_panel_tiles).
+template <int MR, typename At>
 inline void conv3x3_block_tiles(const PanelTiles& p, const float* w_block, const float* bias,
-                                float* const c[kTileRows], At at, int full_cols, int tail, Main tile12, Tile8 tile8,
-                                Tile4 tile4) {
-  for (int x = 0; x < full_cols; x += kMainTileCols) tile12(p, w_block, bias, at(x), x);
+                                float* const c[kTileRows], At at, int full_cols, int tail) {
+  for (int x = 0; x < full_cols; x += kMainTileCols) conv3x3_tile<MR, kMainTileCols>(p, w_block, bias, at(x), x);
   switch (tail_tile_cols(tail)) {
     case 0:
       break;
     case 4:
-      if (tail == 4) {
-        tile4(p, w_block, bias, at(full_cols), full_cols);
-      } else {
-        conv3x3_tail_tile(p, w_block, bias, c, full_cols, tail, 4, rows, tile4);
-      }
+      conv3x3_last_tile<MR, 4>(p, w_block, bias, c, at, full_cols, tail);
       break;
     case 8:
-      if (tail == 8) {
-        tile8(p, w_block, bias, at(full_cols), full_cols);
-      } else {
-        conv3x3_tail_tile(p, w_block, bias, c, full_cols, tail, 8, rows, tile8);
-      }
+      conv3x3_last_tile<MR, 8>(p, w_block, bias, c, at, full_cols, tail);
       break;
     default:
-      conv3x3_tail_tile(p, w_block, bias, c, full_cols, tail, kMainTileCols, rows, tile12);
+      conv3x3_tail_tile<MR, kMainTileCols>(p, w_block, bias, c, full_cols, tail);
       break;
   }
 }
@@ -590,15 +180,9 @@ inline void conv3x3_panel_tiles(const PanelTiles& p) {
       return ct;
     };
     if (valid > 4) {
-      auto t12 = [](auto&&... a) { conv3x3_tile_8x12(a...); };
-      auto t8 = [](auto&&... a) { conv3x3_tile_8x8(a...); };
-      auto t4 = [](auto&&... a) { conv3x3_tile_8x4(a...); };
-      conv3x3_block_tiles<kTileRows>(p, w_block, bias, c, at, full_cols, tail, t12, t8, t4);
+      conv3x3_block_tiles<kTileRows>(p, w_block, bias, c, at, full_cols, tail);
     } else {
-      auto t12 = [](auto&&... a) { conv3x3_tile_4x12(a...); };
-      auto t8 = [](auto&&... a) { conv3x3_tile_4x8(a...); };
-      auto t4 = [](auto&&... a) { conv3x3_tile_4x4(a...); };
-      conv3x3_block_tiles<4>(p, w_block, bias, c, at, full_cols, tail, t12, t8, t4);
+      conv3x3_block_tiles<4>(p, w_block, bias, c, at, full_cols, tail);
     }
   }
 }
