@@ -1,9 +1,10 @@
-// The 3x3 convolution micro-kernel shared by f32_conv3x3s1p1__neon_8x12 and
-// f32_conv3x3s2p1__neon_8x12: 8 x 12 output tiles (output channels x pixels) of one output row
-// accumulated over a packed input panel. The two kernels differ only in how they pack the panel
-// (stride 1: padded rows; stride 2: padded rows split into even and odd columns); the tile loop is
-// the same once the three taps of a row are given as offsets. Internal to runtime/kernels/arm/;
-// aarch64 only.
+// The 3x3 convolution shared by f32_conv3x3s1p1__neon_8x12 and f32_conv3x3s2p1__neon_8x12:
+// the driver (conv3x3p1_panels: output rows, column segments, input-channel chunks packed into a
+// stack panel) and the MR x NR output tiles (output channels x pixels) of one output row
+// accumulated over that panel. The two kernels differ only in how they pack the panel (stride 1:
+// padded rows; stride 2: padded rows split into even and odd columns), which each supplies as a
+// Packing; the tile loop is the same once the three taps of a row are given as offsets. Internal
+// to runtime/kernels/arm/; aarch64 only.
 //
 // Panel: `rows` packed input rows, `span` floats apart, one per (input channel, kernel row) in
 // ascending order (ic, then ky). For a tile at segment column x, tap kx of a row is the contiguous
@@ -16,7 +17,9 @@
 
 #include <arm_neon.h>
 
+#include <algorithm>
 #include <cassert>
+#include <climits>
 #include <cstddef>
 
 #include "runtime/kernels/arm/neon_tile.h"
@@ -183,6 +186,85 @@ inline void conv3x3_panel_tiles(const PanelTiles& p) {
       conv3x3_block_tiles<kTileRows>(p, w_block, bias, c, at, full_cols, tail);
     } else {
       conv3x3_block_tiles<4>(p, w_block, bias, c, at, full_cols, tail);
+    }
+  }
+}
+
+// Stack panel: 64 KiB, enough for every XFeat layer in one chunk (the largest, 64 channels at 60
+// columns, needs 46.5 KiB), so no tile reloads partial sums there. It exceeds the A53's 32 KiB L1,
+// but each tile reads it as 3 * in_c short sequential runs, and the block's weights stay in L1.
+constexpr int kPanelFloats = 16384;
+
+// A panel row of one segment: its length and the offsets of taps kx = 1, 2 (PanelTiles).
+struct PanelRow {
+  int span;
+  ptrdiff_t off1, off2;
+};
+
+// The kernel with stride Packing::kStride (out is out_c x ((h-1)/s+1) x ((w-1)/s+1)). Per output
+// row y and segment of at most Packing::kSegmentCols output columns, input rows s*y-1 .. s*y+1 of
+// a chunk of input channels are packed into the stack panel, then every tile of the segment runs
+// (conv3x3_panel_tiles). Chunks after the first reload the partial sums from out; only the last
+// clamps. Packing supplies:
+//   kStride, kSegmentCols;
+//   PanelRow panel_row(int tile_cols): the panel row of a segment whose tiles compute tile_cols
+//     columns (panel_tile_cols);
+//   void pack_row(const float* src, int w, int x0, const PanelRow& row, float* dst): input row
+//     src (nullptr: a padding row) from input column x0 = s*xs - 1 on, zeros outside 0..w-1.
+template <typename Packing>
+void conv3x3p1_panels(int in_c, int h, int w, const float* in, int out_c, const float* weights, const float* bias,
+                      float* out, float out_min, float out_max) {
+  constexpr int s = Packing::kStride;
+  assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
+  assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
+  assert(!(out_min > out_max));
+  assert(static_cast<size_t>(std::max(in_c, out_c)) * h * w <= static_cast<size_t>(INT_MAX));
+  const int out_h = (h - 1) / s + 1;
+  const int out_w = (w - 1) / s + 1;
+  // Partial sums live in out between chunks, so it must not overlap the input it reads.
+  assert(out + static_cast<size_t>(out_c) * out_h * out_w <= in || in + static_cast<size_t>(in_c) * h * w <= out);
+
+  alignas(16) float panel[kPanelFloats];
+  const size_t in_plane = static_cast<size_t>(h) * w;
+  const size_t plane = static_cast<size_t>(out_h) * out_w;
+  const size_t block_stride = static_cast<size_t>(in_c) * kTaps3x3 * kTileRows;
+  for (int y = 0; y < out_h; ++y) {
+    for (int xs = 0; xs < out_w; xs += Packing::kSegmentCols) {
+      const int cols = std::min(Packing::kSegmentCols, out_w - xs);
+      const PanelRow row = Packing::panel_row(panel_tile_cols(cols));
+      // Balanced chunks: as few as fit the panel, equal in size.
+      const int max_chunk = kPanelFloats / (3 * row.span);
+      assert(max_chunk >= 1);
+      const int chunks = (in_c + max_chunk - 1) / max_chunk;
+      const int chunk = (in_c + chunks - 1) / chunks;
+      for (int ic0 = 0; ic0 < in_c; ic0 += chunk) {
+        const int n_ic = std::min(chunk, in_c - ic0);
+        for (int ic = 0; ic < n_ic; ++ic) {
+          for (int ky = 0; ky < 3; ++ky) {
+            const int iy = s * y + ky - 1;
+            const float* src = iy < 0 || iy >= h ? nullptr : in + (ic0 + ic) * in_plane + static_cast<size_t>(iy) * w;
+            Packing::pack_row(src, w, s * xs - 1, row, panel + (ic * 3 + ky) * row.span);
+          }
+        }
+        PanelTiles p;
+        p.panel = panel;
+        p.span = row.span;
+        p.off1 = row.off1;
+        p.off2 = row.off2;
+        p.rows = n_ic * 3;
+        p.weights = weights + static_cast<size_t>(ic0) * kTaps3x3 * kTileRows;
+        p.block_stride = block_stride;
+        p.bias = bias;
+        p.out_c = out_c;
+        p.out = out + static_cast<size_t>(y) * out_w + xs;
+        p.plane = plane;
+        p.cols = cols;
+        p.first = ic0 == 0;
+        p.last = ic0 + n_ic == in_c;
+        p.out_min = out_min;
+        p.out_max = out_max;
+        conv3x3_panel_tiles(p);
+      }
     }
   }
 }
