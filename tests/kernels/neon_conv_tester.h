@@ -7,7 +7,7 @@
 // (kernels_neon.h). The magnitude term is the generic kernel run on |in|, |w|, |bias|, so the
 // check is cheap enough for XFeat's full layer shapes. Inputs carry NaN guards (a read outside
 // the tensor poisons results), outputs value guards (a write outside is caught). A failure prints
-// every parameter.
+// every parameter. Parameters, inputs and the output check: ConvTestParams (conv_tester.h).
 //   NeonConvTester().kernel_size(3).stride(2).in_c(13).out_c(9).h(7).w(29).relu().Test();
 #pragma once
 
@@ -15,125 +15,81 @@
 
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
-#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/kernels/arm/kernels_neon.h"
 #include "runtime/kernels/generic/kernels.h"
 #include "runtime/kernels/weight_layout.h"
+#include "tests/kernels/conv_tester.h"
 #include "tests/kernels/kernel_test_data.h"
-#include "tests/kernels/naive_reference.h"
 
 namespace xfeat::kernels::testing {
 
-class NeonConvTester {
+class NeonConvTester : public ConvTestParams<NeonConvTester> {
  public:
-  NeonConvTester& kernel_size(int k) { kernel_ = k; return *this; }
-  NeonConvTester& stride(int s) { stride_ = s; return *this; }
-  NeonConvTester& in_c(int c) { in_c_ = c; return *this; }
-  NeonConvTester& out_c(int c) { out_c_ = c; return *this; }
-  NeonConvTester& h(int v) { h_ = v; return *this; }
-  NeonConvTester& w(int v) { w_ = v; return *this; }
-  NeonConvTester& clamp(float lo, float hi) { out_min_ = lo; out_max_ = hi; return *this; }
-  NeonConvTester& relu() { return clamp(0.0f, INFINITY); }
-  NeonConvTester& seed(uint32_t s) { seed_ = s; return *this; }
   NeonConvTester& label(std::string l) { label_ = std::move(l); return *this; }
-
-  int out_h() const { return reference::conv_out_size(h_, kernel_, stride_); }
-  int out_w() const { return reference::conv_out_size(w_, kernel_, stride_); }
 
   std::string kernel_name() const {
     if (kernel_ == 1) return "f32_conv1x1__neon_8x12";
     return stride_ == 1 ? "f32_conv3x3s1p1__neon_8x12" : "f32_conv3x3s2p1__neon_8x12";
   }
 
-  std::string params() const {
-    char text[256];
-    std::snprintf(text, sizeof(text), "%s%s%s: conv%dx%ds%d in_c=%d out_c=%d h=%d w=%d clamp=[%g, %g] seed=%u",
-                  label_.c_str(), label_.empty() ? "" : " ", kernel_name().c_str(), kernel_, kernel_, stride_, in_c_,
-                  out_c_, h_, w_, out_min_, out_max_, seed_);
-    return text;
-  }
+  std::string params() const { return label_ + (label_.empty() ? "" : " ") + kernel_name() + ": " + shape(); }
 
   void Test() const {
     ASSERT_TRUE(kernel_ == 1 || kernel_ == 3) << params();
     ASSERT_TRUE(kernel_ == 3 || stride_ == 1) << params();
-    const int taps = kernel_ * kernel_;
-    const size_t out_size = static_cast<size_t>(out_c_) * out_h() * out_w();
-    std::mt19937 rng(seed_);
-    GuardedBuffer in(static_cast<size_t>(in_c_) * h_ * w_);
-    std::vector<float> weights(static_cast<size_t>(out_c_) * in_c_ * taps);
-    std::vector<float> bias(out_c_);
-    fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
-    fill_uniform(weights.data(), weights.size(), -1.0f, 1.0f, rng);
-    fill_uniform(bias.data(), bias.size(), -1.0f, 1.0f, rng);
+    const Inputs d = make_inputs();
 
     constexpr WeightLayout kLayout = WeightLayout::kOutputBlocked8;
+    const int taps = kernel_ * kernel_;
     GuardedBuffer packed_w(packed_weight_floats(kLayout, out_c_, in_c_, taps));
     GuardedBuffer packed_b(packed_bias_floats(kLayout, out_c_));
-    pack_conv_weights(kLayout, out_c_, in_c_, taps, weights.data(), bias.data(), packed_w.data(), packed_b.data());
+    pack_conv_weights(kLayout, out_c_, in_c_, taps, d.weights.data(), d.bias.data(), packed_w.data(),
+                      packed_b.data());
 
-    GuardedBuffer expected(out_size, kOutputGuard);
-    GuardedBuffer got(out_size, kOutputGuard);
-    run_generic(in.data(), weights.data(), bias.data(), expected.data(), out_min_, out_max_);
-    run_neon(in.data(), packed_w.data(), packed_b.data(), got.data());
+    GuardedBuffer expected(out_size(), kOutputGuard);
+    GuardedBuffer got(out_size(), kOutputGuard);
+    run_generic(d.in.data(), d.weights.data(), d.bias.data(), expected.data(), out_min_, out_max_);
+    run_neon(d.in.data(), packed_w.data(), packed_b.data(), got.data());
     ASSERT_TRUE(got.guards_intact()) << "NEON kernel wrote outside its output; " << params();
 
     // Error scale: the generic kernel on magnitudes, unclamped.
-    GuardedBuffer abs_in(in.size());
-    std::vector<float> abs_w(weights.size()), abs_b(bias.size());
-    for (size_t i = 0; i < in.size(); ++i) abs_in[i] = std::fabs(in[i]);
-    for (size_t i = 0; i < weights.size(); ++i) abs_w[i] = std::fabs(weights[i]);
-    for (size_t i = 0; i < bias.size(); ++i) abs_b[i] = std::fabs(bias[i]);
-    GuardedBuffer magnitude(out_size, kOutputGuard);
+    GuardedBuffer abs_in(d.in.size());
+    std::vector<float> abs_w(d.weights.size()), abs_b(d.bias.size());
+    for (size_t i = 0; i < d.in.size(); ++i) abs_in[i] = std::fabs(d.in[i]);
+    for (size_t i = 0; i < d.weights.size(); ++i) abs_w[i] = std::fabs(d.weights[i]);
+    for (size_t i = 0; i < d.bias.size(); ++i) abs_b[i] = std::fabs(d.bias[i]);
+    GuardedBuffer magnitude(out_size(), kOutputGuard);
     run_generic(abs_in.data(), abs_w.data(), abs_b.data(), magnitude.data(), -INFINITY, INFINITY);
 
-    const double reduction = static_cast<double>(in_c_) * taps + 1;
-    for (int oc = 0; oc < out_c_; ++oc) {
-      for (int y = 0; y < out_h(); ++y) {
-        for (int x = 0; x < out_w(); ++x) {
-          const size_t i = (static_cast<size_t>(oc) * out_h() + y) * out_w() + x;
-          const double tolerance = 4.0 * FLT_EPSILON * std::sqrt(reduction) * magnitude[i];
-          ASSERT_NEAR(got[i], expected[i], tolerance)
-              << params() << " at oc=" << oc << " y=" << y << " x=" << x << " (out " << out_h() << "x" << out_w()
-              << ")";
-        }
-      }
-    }
+    const double scale = 4.0 * FLT_EPSILON * std::sqrt(reduction());
+    check_outputs(
+        got.data(), [&](size_t i) { return expected[i]; }, [&](size_t i) { return scale * magnitude[i]; });
   }
 
  private:
+  // The generic kernels (the specification), and the NEON ones with the tester's clamp.
   void run_generic(const float* in, const float* wt, const float* b, float* out, float lo, float hi) const {
-    if (kernel_ == 1) {
-      f32_conv1x1__generic(in_c_, h_ * w_, in, out_c_, wt, b, out, lo, hi);
-    } else if (stride_ == 1) {
-      f32_conv3x3s1p1__generic(in_c_, h_, w_, in, out_c_, wt, b, out, lo, hi);
-    } else {
-      f32_conv3x3s2p1__generic(in_c_, h_, w_, in, out_c_, wt, b, out, lo, hi);
-    }
+    run(f32_conv1x1__generic, f32_conv3x3s1p1__generic, f32_conv3x3s2p1__generic, in, wt, b, out, lo, hi);
   }
-
   void run_neon(const float* in, const float* wt, const float* b, float* out) const {
+    run(f32_conv1x1__neon_8x12, f32_conv3x3s1p1__neon_8x12, f32_conv3x3s2p1__neon_8x12, in, wt, b, out, out_min_,
+        out_max_);
+  }
+
+  // Runs whichever of a set's 1x1, stride-1 and stride-2 kernels the parameters name.
+  void run(Conv1x1Fn conv1x1, Conv3x3Fn conv3x3s1, Conv3x3Fn conv3x3s2, const float* in, const float* wt,
+           const float* b, float* out, float lo, float hi) const {
     if (kernel_ == 1) {
-      f32_conv1x1__neon_8x12(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_);
-    } else if (stride_ == 1) {
-      f32_conv3x3s1p1__neon_8x12(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      conv1x1(in_c_, h_ * w_, in, out_c_, wt, b, out, lo, hi);
     } else {
-      f32_conv3x3s2p1__neon_8x12(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      (stride_ == 1 ? conv3x3s1 : conv3x3s2)(in_c_, h_, w_, in, out_c_, wt, b, out, lo, hi);
     }
   }
 
-  int kernel_ = 3;
-  int stride_ = 1;
-  int in_c_ = 1;
-  int out_c_ = 1;
-  int h_ = 1;
-  int w_ = 1;
-  float out_min_ = -INFINITY;
-  float out_max_ = INFINITY;
-  uint32_t seed_ = kSeed;
   std::string label_;
 };
 
