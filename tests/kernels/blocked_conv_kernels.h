@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "tests/kernels/conv_tester.h"  // Conv3x3Fn, Conv1x1Fn
+
 #if defined(__aarch64__)
 #include "runtime/kernels/arm/kernels_neon.h"
 #elif defined(__x86_64__)
@@ -15,14 +17,10 @@
 namespace xfeat::kernels::testing {
 
 struct BlockedConvKernels {
-  using Spatial = void (*)(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                           const float* bias, float* out, float out_min, float out_max);
-  using Pointwise = void (*)(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                             const float* bias, float* out, float out_min, float out_max);
   struct Kernel {
     const char* name;
-    Spatial spatial;      // the 3x3 kernels
-    Pointwise pointwise;  // the 1x1 kernel
+    Conv3x3Fn spatial;    // the 3x3 kernels
+    Conv1x1Fn pointwise;  // the 1x1 kernel
   };
   const char* isa;
   Kernel conv1x1, conv3x3s1, conv3x3s2;
