@@ -28,6 +28,8 @@ KernelChoice select_kernel(OpKind kind, Isa isa) {
       case OpKind::kConv3x3s2: return {"f32_conv3x3s2p1__neon_8x12", WeightLayout::kOutputBlocked8};
       case OpKind::kConv1x1: return {"f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8};
       case OpKind::kSoftmaxHeatmap8: return {"f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw};
+      case OpKind::kResizeBilinear: return {"f32_resize_bilinear__neon_x4", WeightLayout::kOihw};
+      case OpKind::kResizeBilinearScaled: return {"f32_resize_bilinear_scaled__neon_x4", WeightLayout::kOihw};
       default: break;  // no NEON variant: the generic kernel runs
     }
   }

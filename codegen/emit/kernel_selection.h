@@ -12,6 +12,8 @@
 //   conv3x3s2p1      f32_conv3x3s2p1__generic       f32_conv3x3s2p1__neon_8x12       f32_conv3x3s2p1__avx512f_8x32
 //   conv1x1          f32_conv1x1__generic           f32_conv1x1__neon_8x12           f32_conv1x1__avx512f_8x32
 //   softmax_heatmap8 f32_softmax_heatmap8__generic  f32_softmax_heatmap8__neon_rr2_p5_x4  (generic)
+//   resize_bilinear  f32_resize_bilinear__generic   f32_resize_bilinear__neon_x4     (generic)
+//   resize_bilinear_scaled  ..._scaled__generic     f32_resize_bilinear_scaled__neon_x4  (generic)
 //   other ops        f32_<op>__generic              (generic)                        (generic)
 #pragma once
 

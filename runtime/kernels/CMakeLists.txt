@@ -26,6 +26,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
     arm/f32_conv1x1__neon_8x12.cc
     arm/f32_conv3x3s1p1__neon_8x12.cc
     arm/f32_conv3x3s2p1__neon_8x12.cc
+    arm/f32_resize_bilinear__neon_x4.cc
+    arm/f32_resize_bilinear_scaled__neon_x4.cc
     arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc)
   target_sources(xfeat_kernels PRIVATE ${_xfeat_neon_kernels})
   # GCC 12's pre-allocation scheduler hoists the tile loops' loads until the live q registers no
@@ -34,6 +36,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   # dispatch costs more than the copy (3x the packing instructions).
   set_source_files_properties(${_xfeat_neon_kernels} PROPERTIES
     COMPILE_OPTIONS "-fno-schedule-insns;-fno-tree-loop-distribute-patterns")
+  # The resize is bit-exact with the generic kernel by issuing exactly the fused multiply-adds GCC
+  # makes of the generic one (kernels_neon.h): nothing else in it may be fused.
+  set_property(SOURCE arm/f32_resize_bilinear_scaled__neon_x4.cc APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 endif()
 
 # AVX-512F variants (x86/, runtime/kernels/x86/kernels_avx512.h), compiled for x86-64 targets with

@@ -42,11 +42,14 @@ TEST(KernelSelection, NeonVariantsOrTheGenericFallback) {
   EXPECT_EQ(select_kernel(OpKind::kConv3x3s2, Isa::kNeon).function, "f32_conv3x3s2p1__neon_8x12");
   EXPECT_EQ(select_kernel(OpKind::kConv1x1, Isa::kNeon).function, "f32_conv1x1__neon_8x12");
   EXPECT_EQ(select_kernel(OpKind::kSoftmaxHeatmap8, Isa::kNeon).function, "f32_softmax_heatmap8__neon_rr2_p5_x4");
+  EXPECT_EQ(select_kernel(OpKind::kResizeBilinear, Isa::kNeon).function, "f32_resize_bilinear__neon_x4");
+  EXPECT_EQ(select_kernel(OpKind::kResizeBilinearScaled, Isa::kNeon).function, "f32_resize_bilinear_scaled__neon_x4");
   for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1})
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
-  for (OpKind kind : {OpKind::kU8ToF32, OpKind::kResizeBilinear, OpKind::kResizeBilinearScaled, OpKind::kInstanceNorm,
-                      OpKind::kAvgPool4, OpKind::kAdd, OpKind::kSigmoid, OpKind::kSpaceToDepth8,
-                      OpKind::kL2NormChannels}) {
+  for (OpKind kind : {OpKind::kResizeBilinear, OpKind::kResizeBilinearScaled})
+    EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOihw) << op_name(kind);
+  for (OpKind kind : {OpKind::kU8ToF32, OpKind::kInstanceNorm, OpKind::kAvgPool4, OpKind::kAdd, OpKind::kSigmoid,
+                      OpKind::kSpaceToDepth8, OpKind::kL2NormChannels}) {
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).function, generic_name(kind)) << op_name(kind);
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOihw) << op_name(kind);
   }
@@ -132,7 +135,7 @@ TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
   EXPECT_NE(neon.find("#include \"runtime/kernels/arm/kernels_neon.h\""), std::string::npos);
   for (const char* call : {"kernels::f32_conv3x3s1p1__neon_8x12(", "kernels::f32_conv3x3s2p1__neon_8x12(",
                            "kernels::f32_conv1x1__neon_8x12(", "kernels::f32_softmax_heatmap8__neon_rr2_p5_x4(",
-                           "kernels::f32_instance_norm__generic("})
+                           "kernels::f32_resize_bilinear__neon_x4(", "kernels::f32_instance_norm__generic("})
     EXPECT_NE(neon.find(call), std::string::npos) << call;
   EXPECT_EQ(neon.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
   EXPECT_NE(neon.find("kWeightsSource, \"neon\""), std::string::npos) << "the graph records its ISA";

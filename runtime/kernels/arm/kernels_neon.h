@@ -17,6 +17,12 @@
 //     probability is within 1e-6 relative of the generic one (tested: 1e-6 * p + FLT_MIN); logits
 //     more than 87.3 below the cell's maximum give exactly 0 where the generic kernel gives a value
 //     below FLT_MIN (1.2e-38).
+//   resize_bilinear, resize_bilinear_scaled: none, bit-exact (0 ulp measured). The generic kernel
+//     is built with GCC's default -ffp-contract=fast, which fuses the first product of each
+//     two-term sum (top = fma(l0, x0, l1 * x1), out = fma(l0y, top, l1y * bottom)); the NEON
+//     kernel issues exactly those vfmaq/vmulq (its file is built with -ffp-contract=off) on the
+//     same taps (resize_bilinear_taps.h). Should a compiler contract the generic kernel otherwise,
+//     the two would differ by up to 4 * FLT_EPSILON * sum over the 4 taps of |l_y * l_x * x|.
 //   The matcher's f32_similarity_tile__neon_4x16 (runtime/match/arm/): the convolution bound
 //     with K = 64 and no bias.
 #pragma once
@@ -40,5 +46,12 @@ void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, co
 // Keypoint heatmap (see f32_softmax_heatmap8__generic), 4 cells per iteration, exp by a
 // 2-step range reduction and a degree-5 polynomial.
 void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, float* heat);
+
+// Bilinear resize (see f32_resize_bilinear__generic / f32_resize_bilinear_scaled__generic), 4 output
+// columns per iteration: rows interpolated along x once each (the last two kept), then blended.
+// Stack: under 7 KiB of tap tables and rows.
+void f32_resize_bilinear__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float* out);
+void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
+                                         float ratio_y, float ratio_x, float* out);
 
 }  // namespace xfeat::kernels

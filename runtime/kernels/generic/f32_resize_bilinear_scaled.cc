@@ -12,29 +12,13 @@
 // A ratio with ratio * out > in (an upscale by a factor that is not out/in) reads the last
 // row/column for the final outputs, as ATen does: i0 clamps, and i1 = i0 there.
 #include "runtime/kernels/generic/kernels.h"
+#include "runtime/kernels/resize_bilinear_taps.h"
 
 #include <algorithm>
 #include <cassert>
 
 namespace xfeat::kernels {
 namespace {
-
-// Where one output coordinate reads: two source indices and their weights.
-struct SourceTap {
-  int i0, i1;
-  float l0, l1;
-};
-
-SourceTap source_tap(int dst, int in_size, float ratio) {
-  double src = static_cast<double>(ratio) * (dst + 0.5) - 0.5;
-  if (src < 0.0) src = 0.0;
-  SourceTap tap;
-  tap.i0 = std::min(static_cast<int>(src), in_size - 1);
-  tap.i1 = std::min(tap.i0 + 1, in_size - 1);
-  tap.l1 = static_cast<float>(src - tap.i0);
-  tap.l0 = 1.0f - tap.l1;
-  return tap;
-}
 
 // Column taps are computed once per chunk of columns and reused for every row and channel;
 // a fixed chunk keeps the table on the stack whatever the width.
@@ -50,18 +34,18 @@ void f32_resize_bilinear_scaled__generic(int c, int in_h, int in_w, const float*
   const size_t in_plane = static_cast<size_t>(in_h) * in_w;
   const size_t out_plane = static_cast<size_t>(out_h) * out_w;
 
-  SourceTap columns[kColumnChunk];
+  ResizeTap columns[kColumnChunk];
   for (int x_begin = 0; x_begin < out_w; x_begin += kColumnChunk) {
     const int x_count = std::min(kColumnChunk, out_w - x_begin);
-    for (int i = 0; i < x_count; ++i) columns[i] = source_tap(x_begin + i, in_w, ratio_x);
+    for (int i = 0; i < x_count; ++i) columns[i] = resize_bilinear_tap(x_begin + i, in_w, ratio_x);
     for (int y = 0; y < out_h; ++y) {
-      const SourceTap row = source_tap(y, in_h, ratio_y);
+      const ResizeTap row = resize_bilinear_tap(y, in_h, ratio_y);
       for (int ch = 0; ch < c; ++ch) {
         const float* row0 = in + ch * in_plane + static_cast<size_t>(row.i0) * in_w;
         const float* row1 = in + ch * in_plane + static_cast<size_t>(row.i1) * in_w;
         float* dst = out + ch * out_plane + static_cast<size_t>(y) * out_w + x_begin;
         for (int i = 0; i < x_count; ++i) {
-          const SourceTap& col = columns[i];
+          const ResizeTap& col = columns[i];
           const float top = col.l0 * row0[col.i0] + col.l1 * row0[col.i1];
           const float bottom = col.l0 * row1[col.i0] + col.l1 * row1[col.i1];
           dst[i] = row.l0 * top + row.l1 * bottom;
