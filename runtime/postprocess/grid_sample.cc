@@ -78,37 +78,42 @@ float sample_bilinear(const float* map, int w, int h, float gx, float gy) {
   return std::fma(tap(x_east, y_south), to_north * to_west, with_sw);
 }
 
-void sample_bicubic_hwc(const float* map, int channels, int w, int h, float gx, float gy, const float* zeros,
-                        float* out) {
-  assert(map && channels > 0 && w > 0 && h > 0 && zeros && out);
+BicubicTaps bicubic_taps(const float* map, int channels, int w, int h, float gx, float gy, const float* zeros) {
+  assert(map && channels > 0 && w > 0 && h > 0 && zeros);
   const float x = source_from_grid(gx, w);
   const float y = source_from_grid(gy, h);
   const float x_floor = std::floor(x), y_floor = std::floor(y);
-  float coeff_x[4], coeff_y[4];
-  cubic_coefficients(x - x_floor, coeff_x);
-  cubic_coefficients(y - y_floor, coeff_y);
-
-  // The 4x4 taps' channel runs, `zeros` for taps in the padding.
-  const float* tap[4][4];
+  BicubicTaps taps;
+  cubic_coefficients(x - x_floor, taps.coeff_x);
+  cubic_coefficients(y - y_floor, taps.coeff_y);
   for (int i = 0; i < 4; ++i) {
     const float ty = y_floor + static_cast<float>(i - 1);
     for (int j = 0; j < 4; ++j) {
       const float tx = x_floor + static_cast<float>(j - 1);
-      tap[i][j] = inside(tx, w) && inside(ty, h)
-                      ? map + (static_cast<size_t>(ty) * w + static_cast<size_t>(tx)) * channels
-                      : zeros;
+      taps.tap[i][j] = inside(tx, w) && inside(ty, h)
+                           ? map + (static_cast<size_t>(ty) * w + static_cast<size_t>(tx)) * channels
+                           : zeros;
     }
   }
+  return taps;
+}
 
-  for (int c = 0; c < channels; ++c) {
+void bicubic_interpolate(const BicubicTaps& taps, int c_begin, int c_end, float* out) {
+  for (int c = c_begin; c < c_end; ++c) {
     // Rows first (interpolate along x), then one interpolation along y, as ATen does.
     float along_x[4];
     for (int i = 0; i < 4; ++i) {
-      const float v[4] = {tap[i][0][c], tap[i][1][c], tap[i][2][c], tap[i][3][c]};
-      along_x[i] = interpolate_row(coeff_x, v);
+      const float v[4] = {taps.tap[i][0][c], taps.tap[i][1][c], taps.tap[i][2][c], taps.tap[i][3][c]};
+      along_x[i] = interpolate_row(taps.coeff_x, v);
     }
-    out[c] = interpolate_column(coeff_y, along_x);
+    out[c] = interpolate_column(taps.coeff_y, along_x);
   }
+}
+
+void sample_bicubic_hwc(const float* map, int channels, int w, int h, float gx, float gy, const float* zeros,
+                        float* out) {
+  assert(out);
+  bicubic_interpolate(bicubic_taps(map, channels, w, h, gx, gy, zeros), 0, channels, out);
 }
 
 }  // namespace xfeat

@@ -44,4 +44,14 @@ float sample_bilinear(const float* map, int w, int h, float gx, float gy);
 void sample_bicubic_hwc(const float* map, int channels, int w, int h, float gx, float gy, const float* zeros,
                         float* out);
 
+// sample_bicubic_hwc in two steps, for its SIMD variants (runtime/postprocess/arm/), which share
+// the first and vectorise the second: the 4x4 neighbourhood of (gx, gy), then the interpolation
+// of channels [c_begin, c_end) from it (rows along x first, then one interpolation along y).
+struct BicubicTaps {
+  float coeff_x[4], coeff_y[4];  // weights of the taps at floor - 1 .. floor + 2
+  const float* tap[4][4];        // [row][column]: the tap's channel run, `zeros` in the padding
+};
+BicubicTaps bicubic_taps(const float* map, int channels, int w, int h, float gx, float gy, const float* zeros);
+void bicubic_interpolate(const BicubicTaps& taps, int c_begin, int c_end, float* out);
+
 }  // namespace xfeat

@@ -8,6 +8,9 @@
 #include "runtime/postprocess/grid_sample.h"
 #include "runtime/postprocess/peak_candidates.h"
 #include "runtime/postprocess/top_k.h"
+#if XFEAT_POSTPROCESS_NEON
+#include "runtime/postprocess/arm/grid_sample_neon.h"
+#endif
 
 namespace xfeat {
 
@@ -16,6 +19,14 @@ namespace {
 // A cell's 64 probabilities sum to less than 1 (the dustbin takes the rest), so at most 19 of
 // them exceed the 0.05 threshold: 20 per cell always suffices for the published settings.
 constexpr int kMaxCandidatesPerCell = 20;
+
+// The descriptor sampler, fixed at compile time: NEON in aarch64 builds (runtime/postprocess/
+// CMakeLists.txt), the scalar specification elsewhere; the same bits either way.
+#if XFEAT_POSTPROCESS_NEON
+constexpr auto kSampleBicubicHwc = sample_bicubic_hwc__neon;
+#else
+constexpr auto kSampleBicubicHwc = sample_bicubic_hwc;
+#endif
 
 // F.normalize's eps: a zero descriptor stays zero instead of becoming NaN.
 constexpr float kNormEps = 1e-12f;
@@ -101,8 +112,8 @@ int SparseKeypointSelector::select(const SparseMaps& maps, float threshold, int 
     xy[2 * k + 1] = y * scale_y;
     scores[k] = candidate_score_[best];
     float* descriptor = descriptors + static_cast<size_t>(k) * kDescriptorDim;
-    sample_bicubic_hwc(descriptor_hwc_.get(), kDescriptorDim, cells_w, cells_h, grid_from_pixel(x, net_w_),
-                       grid_from_pixel(y, net_h_), zero_descriptor_, descriptor);
+    kSampleBicubicHwc(descriptor_hwc_.get(), kDescriptorDim, cells_w, cells_h, grid_from_pixel(x, net_w_),
+                      grid_from_pixel(y, net_h_), zero_descriptor_, descriptor);
     l2_normalise(descriptor, kDescriptorDim);
   }
   return count;
