@@ -10,6 +10,14 @@
 
 namespace xfeat::kernels {
 
+// The contract of every resize kernel, asserted at its top: a non-empty c x in_h x in_w source, a
+// non-empty c x out_h x out_w destination (not overlapping it) and positive ratios.
+inline bool resize_bilinear_args_valid(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
+                                       float ratio_y, float ratio_x, const float* out) {
+  return c > 0 && in_h > 0 && in_w > 0 && out_h > 0 && out_w > 0 && ratio_y > 0.0f && ratio_x > 0.0f &&
+         in != nullptr && out != nullptr;
+}
+
 // Where one output coordinate reads: two source indices and their weights.
 struct ResizeTap {
   int i0, i1;

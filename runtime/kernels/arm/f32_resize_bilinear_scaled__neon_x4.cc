@@ -135,12 +135,7 @@ void blend_rows(const float* top, const float* bottom, float l0, float l1, int c
 
 void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
                                          float ratio_y, float ratio_x, float* out) {
-  assert(c > 0 && in_h > 0 && in_w > 0 && out_h > 0 && out_w > 0);
-  assert(ratio_y > 0.0f && ratio_x > 0.0f);
-  assert(in != nullptr && out != nullptr);
-  const size_t in_plane = static_cast<size_t>(in_h) * in_w;
-  const size_t out_plane = static_cast<size_t>(out_h) * out_w;
-
+  assert(resize_bilinear_args_valid(c, in_h, in_w, in, out_h, out_w, ratio_y, ratio_x, out));
   ColumnGroup groups[kGroups];
   ResizeTap rows[kRowBlock];
   alignas(16) float along_x[2][kColumnChunk];  // the last two interpolated source rows
@@ -152,8 +147,8 @@ void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float*
       const int y_count = std::min(kRowBlock, out_h - y_begin);
       for (int i = 0; i < y_count; ++i) rows[i] = resize_bilinear_tap(y_begin + i, in_h, ratio_y);
       for (int ch = 0; ch < c; ++ch) {
-        const float* src = in + ch * in_plane;
-        float* dst = out + ch * out_plane + static_cast<size_t>(y_begin) * out_w + x_begin;
+        const float* src = in + static_cast<size_t>(ch) * in_h * in_w;
+        float* dst = out + (static_cast<size_t>(ch) * out_h + y_begin) * out_w + x_begin;
         int held[2] = {-1, -1};  // source row in along_x[s], -1: none
         // The slot holding source row `r`, interpolating it first if neither does; `keep`: the
         // slot that must not be overwritten (it holds the other row of this output row).

@@ -28,9 +28,7 @@ constexpr int kColumnChunk = 64;
 
 void f32_resize_bilinear_scaled__generic(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
                                          float ratio_y, float ratio_x, float* out) {
-  assert(c > 0 && in_h > 0 && in_w > 0 && out_h > 0 && out_w > 0);
-  assert(ratio_y > 0.0f && ratio_x > 0.0f);
-  assert(in != nullptr && out != nullptr);
+  assert(resize_bilinear_args_valid(c, in_h, in_w, in, out_h, out_w, ratio_y, ratio_x, out));
   const size_t in_plane = static_cast<size_t>(in_h) * in_w;
   const size_t out_plane = static_cast<size_t>(out_h) * out_w;
 
