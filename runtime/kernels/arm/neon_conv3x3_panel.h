@@ -79,17 +79,18 @@ inline void conv3x3_tile_body(const PanelTiles& p, const float* w_block, const f
 }
 
 // The 8-row tiles, never inlined: inlined into the block loop, the 8x12 tile's loop gets 4 vector
-// moves (91 instructions per 72 fmla instead of 87).
+// moves (91 instructions per 72 fmla instead of 87). Flattened: the body is inlined here whatever
+// its size.
 template <int NR>
 __attribute__((noinline, flatten)) void conv3x3_tile_8rows(const PanelTiles& p, const float* w_block,
                                                            const float* bias, float* const c[kTileRows], int x) {
   conv3x3_tile_body<kTileRows, NR>(p, w_block, bias, c, x);
 }
 
-// The MR x NR tile: 8-row tiles out of line, 4-row ones where GCC inlines them (4x12 in the
-// block loop, 4x4 everywhere: their loops need few registers, and block1.0's 4 output channels run
-// 4x12 tiles over the whole frame, where a call costs ~26 instructions per tile, 0.1% of the
-// extraction).
+// The MR x NR tile: 8-row tiles out of line, 4-row ones left to GCC, which inlines them (GCC 12
+// inlines every 4-row tile: their loops need few registers and lose nothing there). block1.0's 4
+// output channels run 4x12 tiles over the whole frame, where calling them costs ~26 instructions
+// per tile, 0.37M (0.13%) per extraction.
 template <int MR, int NR>
 inline void conv3x3_tile(const PanelTiles& p, const float* w_block, const float* bias, float* const c[kTileRows],
                          int x) {
