@@ -41,7 +41,11 @@ function(xfeat_add_test name)
   if(_xfeat_test_emulator)  # tests/support/run_command.h runs target programs through it
     target_compile_definitions(${name} PRIVATE "XFEAT_TEST_EMULATOR=\"${_xfeat_test_emulator}\"")
   endif()
-  if(NOT T_TIMEOUT)
+  # A limit that only catches hangs: under the emulator a frame takes seconds, and on CI's two
+  # loaded cores the longest suite (test_track_cli) has needed up to 450-550 s.
+  if(NOT T_TIMEOUT AND _xfeat_test_emulator)
+    set(T_TIMEOUT 1500)
+  elseif(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
