@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "runtime/graph_desc.h"
+#include "runtime/kernels/weight_layout.h"
 
 namespace xfeat {
 
@@ -36,8 +37,11 @@ struct DenseGraphDesc {
 // is what the runtime calls.
 struct LinearLayerDesc {
   int in_dim, out_dim;
-  const float* weights_t;  // in_dim x out_dim: the Linear's [out][in] weight transposed
-  const float* bias;       // [out_dim]
+  // Packed for the build's linear kernel (codegen/emit/kernel_selection.h): read W[o][i] with
+  // kernels::packed_linear_weight(layout, out_dim, in_dim, weights, o, i).
+  kernels::WeightLayout layout;
+  const float* weights;
+  const float* bias;  // [out_dim] (padded to the layout's block)
   bool relu;
 };
 

@@ -118,6 +118,8 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
       s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << o
         << ");";
       break;
+    case OpKind::kLinear:
+      throw CodegenError("linear op in a graph: the fine_matcher emitter writes the Linear calls");
   }
   return s.str();
 }

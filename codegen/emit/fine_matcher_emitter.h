@@ -1,6 +1,6 @@
 // C++ for XFeat*'s fine_matcher MLP: its layer descriptors (weights in the one weights array) and
-// the function that runs the five Linear layers through the linear kernel, ping-ponging between
-// two caller-owned scratch buffers.
+// the function that runs the five Linear layers through the linear kernel select_kernel picks for
+// the weights' ISA (kernel_selection.h), ping-ponging between two caller-owned scratch buffers.
 #pragma once
 
 #include <string>

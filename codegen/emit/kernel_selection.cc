@@ -20,9 +20,11 @@ KernelChoice select_kernel(OpKind kind, Isa isa) {
       case OpKind::kConv3x3s2: return {"f32_conv3x3s2p1__neon_8x12", WeightLayout::kOutputBlocked8};
       case OpKind::kConv1x1: return {"f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8};
       case OpKind::kSoftmaxHeatmap8: return {"f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw};
+      case OpKind::kLinear: return {"f32_linear__neon_8x8", WeightLayout::kOutputBlocked8};
       default: break;  // no NEON variant: the generic kernel runs
     }
   }
+  if (kind == OpKind::kLinear) return {"f32_linear__generic", WeightLayout::kTransposed};
   // Generic kernels are named after the op: f32_<op>__generic (u8_to_f32 converts from uint8).
   const std::string op = op_name(kind);
   return {(kind == OpKind::kU8ToF32 ? "" : "f32_") + op + "__generic", WeightLayout::kOihw};
@@ -33,6 +35,15 @@ OpKind conv_op_kind(const LayerSpec& layer) {
   if (layer.kernel == 3 && layer.stride == 1) return OpKind::kConv3x3s1;
   if (layer.kernel == 3 && layer.stride == 2) return OpKind::kConv3x3s2;
   throw CodegenError("layer " + layer.name + " is not a 1x1 or 3x3 convolution");
+}
+
+std::string weight_layout_cpp(kernels::WeightLayout layout) {
+  switch (layout) {
+    case kernels::WeightLayout::kOihw: return "kernels::WeightLayout::kOihw";
+    case kernels::WeightLayout::kOutputBlocked8: return "kernels::WeightLayout::kOutputBlocked8";
+    case kernels::WeightLayout::kTransposed: return "kernels::WeightLayout::kTransposed";
+  }
+  throw CodegenError("unknown weight layout");
 }
 
 std::string kernel_includes(Isa isa) {

@@ -12,6 +12,7 @@
 //   conv3x3s2p1     f32_conv3x3s2p1__generic (OIHW)     f32_conv3x3s2p1__neon_8x12 (kOutputBlocked8)
 //   conv1x1         f32_conv1x1__generic (OIHW)         f32_conv1x1__neon_8x12 (kOutputBlocked8)
 //   softmax_heatmap8 f32_softmax_heatmap8__generic      f32_softmax_heatmap8__neon_rr2_p5_x4
+//   linear          f32_linear__generic (kTransposed)   f32_linear__neon_8x8 (kOutputBlocked8)
 //   other ops       f32_<op>__generic                  (generic)
 #pragma once
 
@@ -42,6 +43,9 @@ KernelChoice select_kernel(OpKind kind, Isa isa);
 // The op a backbone conv layer becomes (kConv1x1, kConv3x3s1 or kConv3x3s2), as the graph
 // builders map it; throws CodegenError for non-conv layers.
 OpKind conv_op_kind(const LayerSpec& layer);
+
+// A layout as generated code spells it: "kernels::WeightLayout::kOutputBlocked8".
+std::string weight_layout_cpp(kernels::WeightLayout layout);
 
 // #include lines the generated graph needs for the kernels select_kernel names on `isa`.
 std::string kernel_includes(Isa isa);

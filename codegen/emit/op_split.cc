@@ -36,6 +36,8 @@ OpSplit choose_split(const Graph& g, const Op& op) {
     case OpKind::kSoftmaxHeatmap8:
     case OpKind::kL2NormChannels:
       return {};
+    case OpKind::kLinear:  // no graph has one; the fine_matcher splits its rows itself
+      return {};
   }
   return {};
 }

@@ -40,15 +40,19 @@ PackedWeights pack_backbone(const FoldedModel& model, Isa isa) {
 }
 
 void pack_fine_matcher(const FoldedModel& model, PackedWeights* packed) {
+  // The layout of the linear kernel the fine_matcher runs on the weights' ISA.
+  const kernels::WeightLayout layout = select_kernel(OpKind::kLinear, packed->isa).layout;
   for (const FoldedLayer& layer : model.fine_matcher) {
     const int out_dim = layer.spec.out_c, in_dim = layer.spec.in_c;
-    std::vector<float> transposed(layer.weight.size());
-    for (int o = 0; o < out_dim; ++o)
-      for (int i = 0; i < in_dim; ++i)
-        transposed[static_cast<size_t>(i) * out_dim + o] = layer.weight[static_cast<size_t>(o) * in_dim + i];
+    if (layer.weight.size() != static_cast<size_t>(out_dim) * in_dim || layer.bias.size() != static_cast<size_t>(out_dim))
+      throw CodegenError("layer " + layer.spec.name + ": folded tensor sizes do not match its shape");
+    std::vector<float> weight(kernels::packed_weight_floats(layout, out_dim, in_dim, 1));
+    std::vector<float> bias(kernels::packed_bias_floats(layout, out_dim));
+    kernels::pack_linear_weights(layout, out_dim, in_dim, layer.weight.data(), layer.bias.data(), weight.data(),
+                                 bias.data());
     PackedWeights::Slot slot;
-    slot.weight_offset = append_aligned(&packed->data, transposed);
-    slot.bias_offset = append_aligned(&packed->data, layer.bias);
+    slot.weight_offset = append_aligned(&packed->data, weight);
+    slot.bias_offset = append_aligned(&packed->data, bias);
     packed->layers[layer.spec.name] = slot;
   }
 }

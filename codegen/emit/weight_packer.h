@@ -1,7 +1,7 @@
 // Lays the folded weights out as one constant array, in the layout each kernel reads (for the
-// generic kernels: OIHW weights, then the bias; for the NEON convolutions: output channels blocked
-// by 8, runtime/kernels/weight_layout.h, as codegen/emit/kernel_selection.h picks per layer), every
-// tensor starting 64-byte aligned.
+// generic convolutions: OIHW weights, then the bias; for the NEON convolutions and linear: output
+// channels blocked by 8, runtime/kernels/weight_layout.h, as codegen/emit/kernel_selection.h
+// picks per layer), every tensor starting 64-byte aligned.
 #pragma once
 
 #include <cstddef>
@@ -26,8 +26,9 @@ struct PackedWeights {
 
 PackedWeights pack_backbone(const FoldedModel& model, Isa isa = Isa::kGeneric);
 
-// Appends the fine_matcher's Linear layers (none if the model has no fine_matcher) in the linear
-// kernel's layout: weights transposed to [in][out], then the bias.
+// Appends the fine_matcher's Linear layers (none if the model has no fine_matcher) in the layout
+// of the linear kernel select_kernel picks for packed->isa (generic: weights transposed to
+// [in][out]; neon: output-blocked by 8), then the bias.
 void pack_fine_matcher(const FoldedModel& model, PackedWeights* packed);
 
 }  // namespace xfeat::codegen

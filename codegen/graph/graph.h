@@ -23,6 +23,7 @@ enum class OpKind {
   kSpaceToDepth8,
   kSoftmaxHeatmap8,
   kL2NormChannels,
+  kLinear,  // fully connected over a batch of rows: XFeat*'s fine_matcher MLP, not in these graphs
 };
 
 const char* op_name(OpKind kind);

@@ -66,6 +66,7 @@ const char* op_name(OpKind kind) {
     case OpKind::kSpaceToDepth8: return "space_to_depth8";
     case OpKind::kSoftmaxHeatmap8: return "softmax_heatmap8";
     case OpKind::kL2NormChannels: return "l2norm_channels";
+    case OpKind::kLinear: return "linear";
   }
   return "?";
 }

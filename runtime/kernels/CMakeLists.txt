@@ -25,6 +25,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
     arm/f32_conv1x1__neon_8x12.cc
     arm/f32_conv3x3s1p1__neon_8x12.cc
     arm/f32_conv3x3s2p1__neon_8x12.cc
+    arm/f32_linear__neon_8x8.cc
     arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc)
   target_sources(xfeat_kernels PRIVATE ${_xfeat_neon_kernels})
   # GCC 12's pre-allocation scheduler hoists the tile loops' loads until the live q registers no

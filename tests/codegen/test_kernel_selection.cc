@@ -1,13 +1,15 @@
 // Kernel selection (codegen/emit/kernel_selection.h) and the packing that follows it: every op on
 // both ISAs (NEON variants where they exist, the generic kernel otherwise), the weight layout of
-// every backbone layer, the packed values against weight_layout.h's formula, and the generated
-// graph naming the selected kernels and including the NEON header only for neon.
+// every backbone and fine_matcher layer, the packed values against weight_layout.h's formula, and
+// the generated graph and fine_matcher naming the selected kernels and including the NEON header
+// only for neon.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "codegen/codegen_error.h"
 #include "codegen/emit/cpp_emitter.h"
+#include "codegen/emit/fine_matcher_emitter.h"
 #include "codegen/emit/kernel_selection.h"
 #include "codegen/emit/weight_packer.h"
 #include "codegen/graph/graph.h"
@@ -23,7 +25,7 @@ constexpr OpKind kAllKinds[] = {OpKind::kU8ToF32,        OpKind::kResizeBilinear
                                 OpKind::kInstanceNorm,   OpKind::kConv3x3s1,      OpKind::kConv3x3s2,
                                 OpKind::kConv1x1,        OpKind::kAvgPool4,       OpKind::kAdd,
                                 OpKind::kSigmoid,        OpKind::kSpaceToDepth8,  OpKind::kSoftmaxHeatmap8,
-                                OpKind::kL2NormChannels};
+                                OpKind::kL2NormChannels, OpKind::kLinear};
 
 std::string generic_name(OpKind kind) {
   return (kind == OpKind::kU8ToF32 ? "" : "f32_") + std::string(op_name(kind)) + "__generic";
@@ -33,7 +35,8 @@ TEST(KernelSelection, GenericIsaRunsTheSpecificationKernels) {
   for (OpKind kind : kAllKinds) {
     const KernelChoice c = select_kernel(kind, Isa::kGeneric);
     EXPECT_EQ(c.function, generic_name(kind)) << op_name(kind);
-    EXPECT_EQ(c.layout, WeightLayout::kOihw) << op_name(kind);
+    // f32_linear__generic reads the Linear weight transposed; every other kernel reads OIHW.
+    EXPECT_EQ(c.layout, kind == OpKind::kLinear ? WeightLayout::kTransposed : WeightLayout::kOihw) << op_name(kind);
   }
 }
 
@@ -42,7 +45,8 @@ TEST(KernelSelection, NeonVariantsOrTheGenericFallback) {
   EXPECT_EQ(select_kernel(OpKind::kConv3x3s2, Isa::kNeon).function, "f32_conv3x3s2p1__neon_8x12");
   EXPECT_EQ(select_kernel(OpKind::kConv1x1, Isa::kNeon).function, "f32_conv1x1__neon_8x12");
   EXPECT_EQ(select_kernel(OpKind::kSoftmaxHeatmap8, Isa::kNeon).function, "f32_softmax_heatmap8__neon_rr2_p5_x4");
-  for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1})
+  EXPECT_EQ(select_kernel(OpKind::kLinear, Isa::kNeon).function, "f32_linear__neon_8x8");
+  for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1, OpKind::kLinear})
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
   for (OpKind kind : {OpKind::kU8ToF32, OpKind::kResizeBilinear, OpKind::kResizeBilinearScaled, OpKind::kInstanceNorm,
                       OpKind::kAvgPool4, OpKind::kAdd, OpKind::kSigmoid, OpKind::kSpaceToDepth8,
@@ -61,18 +65,29 @@ TEST(KernelSelection, IsaNames) {
   EXPECT_THROW(parse_isa("NEON"), CodegenError);
 }
 
-// Backbone weights with distinct values: weight i of a layer is i + 1, bias o is -(o + 1).
+// Weights with distinct values: weight i of a layer is i + 1, bias o is -(o + 1).
+FoldedLayer numbered_layer(const LayerSpec& spec) {
+  FoldedLayer l;
+  l.spec = spec;
+  size_t size = 1;
+  for (int64_t d : weight_shape(spec)) size *= static_cast<size_t>(d);
+  l.weight.resize(size);
+  for (size_t i = 0; i < l.weight.size(); ++i) l.weight[i] = static_cast<float>(i + 1);
+  for (int o = 0; o < spec.out_c; ++o) l.bias.push_back(static_cast<float>(-(o + 1)));
+  return l;
+}
+
 FoldedModel numbered_model() {
   FoldedModel m;
-  for (const LayerSpec& spec : backbone_layers()) {
-    FoldedLayer l;
-    l.spec = spec;
-    l.weight.resize(static_cast<size_t>(spec.out_c) * spec.in_c * spec.kernel * spec.kernel);
-    for (size_t i = 0; i < l.weight.size(); ++i) l.weight[i] = static_cast<float>(i + 1);
-    for (int o = 0; o < spec.out_c; ++o) l.bias.push_back(static_cast<float>(-(o + 1)));
-    m.backbone.push_back(l);
-  }
+  for (const LayerSpec& spec : backbone_layers()) m.backbone.push_back(numbered_layer(spec));
+  for (const LayerSpec& spec : fine_matcher_layers()) m.fine_matcher.push_back(numbered_layer(spec));
   return m;
+}
+
+PackedWeights pack_all(const FoldedModel& model, Isa isa) {
+  PackedWeights packed = pack_backbone(model, isa);
+  pack_fine_matcher(model, &packed);
+  return packed;
 }
 
 TEST(KernelSelection, PackedWeightsFollowTheSelectedLayout) {
@@ -121,6 +136,47 @@ TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
                            "kernels::f32_instance_norm__generic("})
     EXPECT_NE(neon.find(call), std::string::npos) << call;
   EXPECT_EQ(neon.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
+}
+
+// The fine_matcher's Linear layers in each ISA's layout: W[o][i] reads back through
+// packed_linear_weight from both, and the NEON layout is the [out/8][in][8] panel the GEMM tiles read.
+TEST(KernelSelection, FineMatcherWeightsFollowTheSelectedLayout) {
+  const FoldedModel model = numbered_model();
+  const PackedWeights generic = pack_all(model, Isa::kGeneric);
+  const PackedWeights neon = pack_all(model, Isa::kNeon);
+  ASSERT_EQ(model.fine_matcher.size(), 5u);
+  for (const FoldedLayer& layer : model.fine_matcher) {
+    const int out_dim = layer.spec.out_c, in_dim = layer.spec.in_c;
+    SCOPED_TRACE(layer.spec.name);
+    const auto& g = generic.layers.at(layer.spec.name);
+    const auto& n = neon.layers.at(layer.spec.name);
+    for (int o = 0; o < out_dim; ++o) {
+      ASSERT_EQ(generic.data[g.bias_offset + o], layer.bias[o]);
+      ASSERT_EQ(neon.data[n.bias_offset + o], layer.bias[o]);
+      for (int i = 0; i < in_dim; ++i) {
+        const float w = layer.weight[static_cast<size_t>(o) * in_dim + i];
+        ASSERT_EQ(generic.data[g.weight_offset + static_cast<size_t>(i) * out_dim + o], w) << o << "," << i;
+        ASSERT_EQ(neon.data[n.weight_offset + (static_cast<size_t>(o / 8) * in_dim + i) * 8 + o % 8], w) << o << "," << i;
+        ASSERT_EQ(kernels::packed_linear_weight(WeightLayout::kTransposed, out_dim, in_dim,
+                                                generic.data.data() + g.weight_offset, o, i), w);
+        ASSERT_EQ(kernels::packed_linear_weight(WeightLayout::kOutputBlocked8, out_dim, in_dim,
+                                                neon.data.data() + n.weight_offset, o, i), w);
+      }
+    }
+  }
+}
+
+TEST(KernelSelection, GeneratedFineMatcherCallsTheSelectedKernel) {
+  const FoldedModel model = numbered_model();
+  const std::string generic = emit_fine_matcher_cc(model, pack_all(model, Isa::kGeneric), "test");
+  const std::string neon = emit_fine_matcher_cc(model, pack_all(model, Isa::kNeon), "test");
+  EXPECT_NE(generic.find("kernels::f32_linear__generic("), std::string::npos);
+  EXPECT_NE(generic.find("kernels::WeightLayout::kTransposed"), std::string::npos);
+  EXPECT_EQ(generic.find("__neon"), std::string::npos);
+  EXPECT_NE(neon.find("#include \"runtime/kernels/arm/kernels_neon.h\""), std::string::npos);
+  EXPECT_NE(neon.find("kernels::f32_linear__neon_8x8("), std::string::npos);
+  EXPECT_NE(neon.find("kernels::WeightLayout::kOutputBlocked8"), std::string::npos);
+  EXPECT_EQ(neon.find("kernels::f32_linear__generic("), std::string::npos);
 }
 
 }  // namespace

@@ -18,12 +18,14 @@ xfeat_add_test(test_kernels
   LIBS xfeat_kernels xfeat_codegen_model
 )
 
-# NEON kernels against the generic ones, every tile tail and XFeat's real layer shapes: built only
-# for aarch64 targets (cross builds run it under qemu-aarch64), so other hosts skip it.
+# NEON kernels against the generic ones, every tile tail and XFeat's real layer shapes (the
+# fine_matcher's for the linear GEMM): built only for aarch64 targets (cross builds run it under
+# qemu-aarch64), so other hosts skip it.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   xfeat_add_test(test_kernels_neon
     SOURCES
       neon_conv_test.cc
+      neon_linear_test.cc
       neon_softmax_heatmap8_test.cc
     LIBS xfeat_kernels xfeat_codegen_model
   )

@@ -66,4 +66,12 @@ class GuardedBuffer {
 // Output guard: an unlikely finite value.
 constexpr float kOutputGuard = -12345.678f;
 
+// |v[i]| in a guarded buffer: the inputs of the kernel run whose outputs, |bias| + sum |w * x|,
+// scale the NEON-vs-generic tolerance (kernels_neon.h).
+inline GuardedBuffer absolute_values(const float* v, size_t n) {
+  GuardedBuffer out(n);
+  for (size_t i = 0; i < n; ++i) out[i] = v[i] < 0 ? -v[i] : v[i];
+  return out;
+}
+
 }  // namespace xfeat::kernels::testing

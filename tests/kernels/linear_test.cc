@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "runtime/kernels/generic/kernels.h"
+#include "runtime/kernels/weight_layout.h"
 #include "tests/kernels/kernel_test_data.h"
 #include "tests/kernels/torch_expected_star.h"
 
@@ -39,11 +40,11 @@ class LinearTester {
     fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
     fill_uniform(w.data(), w.size(), -1.0f, 1.0f, rng);
     fill_uniform(b.data(), b.size(), -1.0f, 1.0f, rng);
-    GuardedBuffer w_t(w.size());  // the packed layout: [in][out]
-    for (int o = 0; o < out_; ++o)
-      for (int i = 0; i < in_; ++i) w_t[static_cast<size_t>(i) * out_ + o] = w[static_cast<size_t>(o) * in_ + i];
+    // The generic kernel's layout, [in][out], packed as codegen packs it.
+    GuardedBuffer w_t(w.size()), b_t(b.size());
+    pack_linear_weights(WeightLayout::kTransposed, out_, in_, w.data(), b.data(), w_t.data(), b_t.data());
     GuardedBuffer out(static_cast<size_t>(rows_) * out_, kOutputGuard);
-    f32_linear__generic(rows_, in_, in.data(), out_, w_t.data(), b.data(), out.data(), lo_, hi_);
+    f32_linear__generic(rows_, in_, in.data(), out_, w_t.data(), b_t.data(), out.data(), lo_, hi_);
     ASSERT_TRUE(out.guards_intact()) << params();
     for (int r = 0; r < rows_; ++r)
       for (int o = 0; o < out_; ++o) {
@@ -68,16 +69,15 @@ class LinearTester {
 
 TEST(F32LinearGeneric, MatchesTorch) {
   const int rows = 3, in_dim = 10, out_dim = 6;
-  std::vector<float> x(rows * in_dim), w(out_dim * in_dim), w_t(out_dim * in_dim), b(out_dim);
+  std::vector<float> x(rows * in_dim), w(out_dim * in_dim), w_t(out_dim * in_dim), b(out_dim), b_t(out_dim);
   for (int k = 0; k < rows * in_dim; ++k) x[k] = pattern_value(2000 + k);
   for (int k = 0; k < out_dim * in_dim; ++k) w[k] = pattern_value(k, 0.5f);
   for (int k = 0; k < out_dim; ++k) b[k] = pattern_value(1000 + k, 0.25f);
-  for (int o = 0; o < out_dim; ++o)
-    for (int i = 0; i < in_dim; ++i) w_t[i * out_dim + o] = w[o * in_dim + i];
+  pack_linear_weights(WeightLayout::kTransposed, out_dim, in_dim, w.data(), b.data(), w_t.data(), b_t.data());
   std::vector<float> out(rows * out_dim);
-  f32_linear__generic(rows, in_dim, x.data(), out_dim, w_t.data(), b.data(), out.data(), -INFINITY, INFINITY);
+  f32_linear__generic(rows, in_dim, x.data(), out_dim, w_t.data(), b_t.data(), out.data(), -INFINITY, INFINITY);
   for (int k = 0; k < rows * out_dim; ++k) EXPECT_NEAR(out[k], torch_expected::kLinear3x10To6[k], 1e-6f) << k;
-  f32_linear__generic(rows, in_dim, x.data(), out_dim, w_t.data(), b.data(), out.data(), 0.0f, INFINITY);
+  f32_linear__generic(rows, in_dim, x.data(), out_dim, w_t.data(), b_t.data(), out.data(), 0.0f, INFINITY);
   for (int k = 0; k < rows * out_dim; ++k) EXPECT_NEAR(out[k], torch_expected::kLinearRelu3x10To6[k], 1e-6f) << k;
 }
 

@@ -82,11 +82,9 @@ class NeonConvTester {
     ASSERT_TRUE(got.guards_intact()) << "NEON kernel wrote outside its output; " << params();
 
     // Error scale: the generic kernel on magnitudes, unclamped.
-    GuardedBuffer abs_in(in.size());
-    std::vector<float> abs_w(weights.size()), abs_b(bias.size());
-    for (size_t i = 0; i < in.size(); ++i) abs_in[i] = std::fabs(in[i]);
-    for (size_t i = 0; i < weights.size(); ++i) abs_w[i] = std::fabs(weights[i]);
-    for (size_t i = 0; i < bias.size(); ++i) abs_b[i] = std::fabs(bias[i]);
+    const GuardedBuffer abs_in = absolute_values(in.data(), in.size());
+    const GuardedBuffer abs_w = absolute_values(weights.data(), weights.size());
+    const GuardedBuffer abs_b = absolute_values(bias.data(), bias.size());
     GuardedBuffer magnitude(out_size, kOutputGuard);
     run_generic(abs_in.data(), abs_w.data(), abs_b.data(), magnitude.data(), -INFINITY, INFINITY);
 

@@ -1,6 +1,6 @@
-// The generated fine_matcher (five f32_linear calls on the packed weights) against a naive
-// double-precision MLP built from its own layer descriptors, on row counts around the kernel's
-// 8-row block and the matcher's chunk.
+// The generated fine_matcher (five f32_linear calls on the packed weights: generic, or NEON in an
+// aarch64 build) against a naive double-precision MLP built from its own layer descriptors, on row
+// counts around the kernels' 8-row block and the matcher's chunk.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "runtime/kernels/weight_layout.h"
 #include "runtime/threads/thread_pool.h"
 #include "xfeat_model.h"
 
@@ -27,7 +28,7 @@ void naive_mlp(const FineMatcherDesc& mlp, int rows, const std::vector<float>& i
       for (int o = 0; o < L.out_dim; ++o) {
         double sum = L.bias[o], mag = std::fabs(L.bias[o]);
         for (int i = 0; i < L.in_dim; ++i) {
-          const double w = L.weights_t[static_cast<size_t>(i) * L.out_dim + o];
+          const double w = kernels::packed_linear_weight(L.layout, L.out_dim, L.in_dim, L.weights, o, i);
           sum += w * x[static_cast<size_t>(r) * L.in_dim + i];
           mag += std::fabs(w) * xm[static_cast<size_t>(r) * L.in_dim + i];
         }

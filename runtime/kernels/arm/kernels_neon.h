@@ -4,14 +4,17 @@
 // codegen/emit/kernel_selection.cc picks them per layer; only aarch64 builds compile them.
 //
 // Names: <dtype>_<op>__neon_<tile>, tile = output channels x pixels of the register tile (MRxNR)
-// or the elements per iteration (x4). Same argument lists as the generic kernels; the conv
-// kernels read weights and bias packed as WeightLayout::kOutputBlocked8 (weight_layout.h).
+// (the linear GEMM: batch rows x outputs) or the elements per iteration (x4). Same argument lists
+// as the generic kernels; the conv and linear kernels read weights and bias packed as
+// WeightLayout::kOutputBlocked8 (weight_layout.h).
 //
 // Tolerance against the generic kernels (both round differently from exact arithmetic: NEON
 // fuses multiply-adds and sums in another order):
 //   convolutions: |neon - generic| <= 4 * FLT_EPSILON * sqrt(K) * (|bias| + sum |w * x|), K the
 //     reduction length (in_c * 9 or in_c) plus one for the bias; the bound each of them keeps
 //     against exact arithmetic (2 * eps * sqrt(K) * magnitude, the generic test's), twice.
+//   linear (f32_linear__neon_8x8): the convolution bound with K = in_dim + 1 (the inputs plus the
+//     bias), per output; tests/kernels/neon_linear_test.cc checks it on random and tail shapes.
 //   softmax_heatmap8: exp is a degree-5 polynomial, within 2 ulp of the exact exp on [-87.3, 0]
 //     (1.97 measured; std::exp: 0.5), and 1/sum is multiplied instead of dividing, so each
 //     probability is within 1e-6 relative of the generic one (tested: 1e-6 * p + FLT_MIN); logits
@@ -36,6 +39,12 @@ void f32_conv3x3s2p1__neon_8x12(int in_c, int h, int w, const float* in, int out
 // 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 12 pixels per tile.
 void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, const float* weights,
                             const float* bias, float* out, float out_min, float out_max);
+
+// Fully connected layer on a batch (see f32_linear__generic): 8 rows x 8 outputs per tile; weights
+// [ceil(out_dim/8)][in_dim][8] and bias packed by pack_linear_weights(kOutputBlocked8). out must
+// not overlap in.
+void f32_linear__neon_8x8(int rows, int in_dim, const float* in, int out_dim, const float* weights, const float* bias,
+                          float* out, float out_min, float out_max);
 
 // Keypoint heatmap (see f32_softmax_heatmap8__generic), 4 cells per iteration, exp by a
 // 2-step range reduction and a degree-5 polynomial.
