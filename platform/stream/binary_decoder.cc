@@ -87,6 +87,7 @@ Status decode_binary(const uint8_t* data, size_t n, TrackFrame* out, size_t* fra
   out->latency_ms = load_f32_le(data + kBinaryOffsetLatencyMs);
   out->count = static_cast<int>(count);
   out->has_homography = (flags & kBinaryFlagHomography) != 0;
+  out->has_confidence = (flags & kBinaryFlagConfidence) != 0;
   for (int i = 0; i < 9; ++i) {
     out->homography[i] =
         out->has_homography ? load_f64_le(data + kBinaryOffsetHomography + 8 * i) : 0.0;
@@ -100,7 +101,9 @@ Status decode_binary(const uint8_t* data, size_t n, TrackFrame* out, size_t* fra
     p.prev_x = load_f32_le(record + 12);
     p.prev_y = load_f32_le(record + 16);
     p.age = static_cast<int32_t>(load_u32_le(record + 20));
-    p.inlier = (load_u32_le(record + 24) & kBinaryRecordFlagInlier) != 0;
+    const uint32_t record_flags = load_u32_le(record + 24);
+    p.inlier = (record_flags & kBinaryRecordFlagInlier) != 0;
+    p.confidence = out->has_confidence ? binary_confidence(record_flags) : 0.0f;
   }
   *frame_size = total;
   return Status::ok();

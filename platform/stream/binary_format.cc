@@ -1,11 +1,23 @@
 #include "platform/stream/binary_format.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "platform/stream/crc32.h"
 #include "platform/stream/little_endian.h"
 
 namespace xfeat::stream {
+
+uint32_t binary_confidence_bits(float confidence) {
+  // Out-of-range values (and NaN, which fails both comparisons) are clamped: the field has no other.
+  const float c = confidence > 0.0f ? std::min(confidence, 1.0f) : 0.0f;
+  return static_cast<uint32_t>(std::lround(c * kBinaryConfidenceScale)) << kBinaryConfidenceShift;
+}
+
+float binary_confidence(uint32_t record_flags) {
+  return static_cast<float>(record_flags >> kBinaryConfidenceShift) / kBinaryConfidenceScale;
+}
 
 Status encode_binary(const TrackFrame& frame, uint8_t* buf, size_t cap, size_t* size) {
   *size = 0;
@@ -24,7 +36,8 @@ Status encode_binary(const TrackFrame& frame, uint8_t* buf, size_t cap, size_t* 
 
   std::memcpy(buf + kBinaryOffsetMagic, kBinaryMagic, sizeof kBinaryMagic);
   store_u16_le(buf + kBinaryOffsetVersion, kBinaryVersion);
-  store_u16_le(buf + kBinaryOffsetFlags, frame.has_homography ? kBinaryFlagHomography : 0);
+  store_u16_le(buf + kBinaryOffsetFlags, static_cast<uint16_t>((frame.has_homography ? kBinaryFlagHomography : 0) |
+                                                                (frame.has_confidence ? kBinaryFlagConfidence : 0)));
   store_u64_le(buf + kBinaryOffsetFrame, frame.frame);
   store_u64_le(buf + kBinaryOffsetCaptureUs, static_cast<uint64_t>(frame.t_capture_us));
   store_f32_le(buf + kBinaryOffsetLatencyMs, frame.latency_ms);
@@ -44,7 +57,8 @@ Status encode_binary(const TrackFrame& frame, uint8_t* buf, size_t cap, size_t* 
     store_f32_le(record + 12, p.prev_x);
     store_f32_le(record + 16, p.prev_y);
     store_u32_le(record + 20, static_cast<uint32_t>(p.age));
-    store_u32_le(record + 24, p.inlier ? kBinaryRecordFlagInlier : 0);
+    store_u32_le(record + 24, (p.inlier ? kBinaryRecordFlagInlier : 0) |
+                                  (frame.has_confidence ? binary_confidence_bits(p.confidence) : 0));
   }
   store_u32_le(record, crc32(buf, static_cast<size_t>(record - buf)));
   *size = total;

@@ -14,7 +14,17 @@ namespace xfeat::stream {
 constexpr uint8_t kBinaryMagic[4] = {'X', 'F', 'M', 'S'};
 constexpr uint16_t kBinaryVersion = 1;
 constexpr uint16_t kBinaryFlagHomography = 1u << 0;  // header flags
+constexpr uint16_t kBinaryFlagConfidence = 1u << 1;  // records carry a confidence (XFeat* tracking)
 constexpr uint32_t kBinaryRecordFlagInlier = 1u << 0;  // record flags
+// With kBinaryFlagConfidence, record flag bits 16-31 hold round(confidence * 65535), confidence in
+// [0, 1]: within 7.7e-6 of the float. Version-1 readers ignore these bits, so they still read the
+// stream; they are 0 without the header flag.
+constexpr int kBinaryConfidenceShift = 16;
+constexpr float kBinaryConfidenceScale = 65535.0f;
+
+// The record flag bits of a confidence, and back.
+uint32_t binary_confidence_bits(float confidence);
+float binary_confidence(uint32_t record_flags);
 
 // Byte offsets inside a frame; the document's table is the same list.
 constexpr size_t kBinaryOffsetMagic = 0;         // 4 bytes

@@ -113,6 +113,14 @@ Status format_jsonl(const TrackFrame& frame, const JsonlOptions& options, char* 
     line.text(p.inlier ? ",1]" : ",0]");
   }
   line.character(']');
+  if (frame.has_confidence) {
+    line.text(",\"confidence\":[");
+    for (int i = 0; i < frame.count && !line.overflowed(); ++i) {
+      if (i != 0) line.character(',');
+      line.pixel(frame.points[i].confidence);  // 3 decimals, as pixels
+    }
+    line.character(']');
+  }
   if (options.reference_mode || frame.has_homography) {
     line.text(",\"homography\":");
     if (!frame.has_homography) {

@@ -3,6 +3,8 @@
 //
 //   {"frame":12,"t_capture_us":1305031102175304,"latency_ms":18.250,"count":1,
 //    "tracks":[[7,101.250,55.500,100.875,55.125,3,1]]}
+//
+// Frames with has_confidence add "confidence":[0.912] (one per track, in the tracks' order).
 #pragma once
 
 #include <cstddef>
@@ -19,9 +21,11 @@ struct JsonlOptions {
 };
 
 // Upper bounds used to size buffers: any frame of `capacity` points fits in
-// jsonl_max_bytes(capacity) (line, '\n' and the terminating NUL included).
+// jsonl_max_bytes(capacity) (line, '\n' and the terminating NUL included). A track takes at most
+// 87 bytes ('[', id 10, 4 numbers of 14 and their commas, age 11, ",1]", ',') and its confidence
+// 15 (a number and a comma).
 constexpr size_t kJsonlHeaderMaxBytes = 512;
-constexpr size_t kJsonlTrackMaxBytes = 96;
+constexpr size_t kJsonlTrackMaxBytes = 112;
 constexpr size_t jsonl_max_bytes(size_t capacity) {
   return kJsonlHeaderMaxBytes + capacity * kJsonlTrackMaxBytes;
 }

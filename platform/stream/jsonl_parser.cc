@@ -152,6 +152,22 @@ Status parse_tracks(JsonCursor& in, TrackFrame* out, int* count) {
   return Status::ok();
 }
 
+// The per-track confidences, in the tracks' order (the key may come before or after "tracks").
+Status parse_confidence(JsonCursor& in, TrackFrame* out, int* count) {
+  *count = 0;
+  if (!in.consume('[')) return syntax_error(in, "\"confidence\" is not an array");
+  if (in.consume(']')) return Status::ok();
+  do {
+    if (*count >= out->capacity()) {
+      return Status::error("JSONL stream: more confidences than the output holds (%d)", out->capacity());
+    }
+    if (!in.real(&out->points[*count].confidence)) return syntax_error(in, "a confidence is not a number");
+    ++*count;
+  } while (in.consume(','));
+  if (!in.consume(']')) return syntax_error(in, "unterminated \"confidence\"");
+  return Status::ok();
+}
+
 Status parse_homography(JsonCursor& in, TrackFrame* out) {
   out->has_homography = false;
   for (double& h : out->homography) h = 0.0;
@@ -174,8 +190,9 @@ Status parse_jsonl(const char* line, size_t n, TrackFrame* out) {
   bool have_frame = false, have_time = false, have_latency = false, have_tracks = false;
   bool have_count = false;
   long long declared_count = 0;
-  int tracks = 0;
+  int tracks = 0, confidences = 0;
   out->has_homography = false;
+  out->has_confidence = false;
   for (double& h : out->homography) h = 0.0;
 
   if (!in.consume('{')) return syntax_error(in, "expected '{'");
@@ -199,6 +216,10 @@ Status parse_jsonl(const char* line, size_t n, TrackFrame* out) {
         const Status s = parse_tracks(in, out, &tracks);
         if (!s) return s;
         have_tracks = true;
+      } else if (key_is(key, key_size, "confidence")) {
+        const Status s = parse_confidence(in, out, &confidences);
+        if (!s) return s;
+        out->has_confidence = true;
       } else if (key_is(key, key_size, "homography")) {
         const Status s = parse_homography(in, out);
         if (!s) return s;
@@ -218,6 +239,10 @@ Status parse_jsonl(const char* line, size_t n, TrackFrame* out) {
   if (have_count && declared_count != tracks) {
     return Status::error("JSONL stream: frame %llu says count %lld but has %d tracks",
                          static_cast<unsigned long long>(out->frame), declared_count, tracks);
+  }
+  if (out->has_confidence && confidences != tracks) {
+    return Status::error("JSONL stream: frame %llu has %d confidences for %d tracks",
+                         static_cast<unsigned long long>(out->frame), confidences, tracks);
   }
   out->count = tracks;
   return Status::ok();

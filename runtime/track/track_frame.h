@@ -13,6 +13,7 @@ struct TrackedPoint {
   float prev_x, prev_y;  // matched position in the previous (or reference) frame
   int32_t age;           // frames this track has been matched in a row (1 = new match)
   bool inlier;           // passed geometric verification (true when verification is off)
+  float confidence = 0;  // XFeat* tracking: the match's refinement confidence; see has_confidence
 };
 
 struct TrackFrame {
@@ -26,6 +27,9 @@ struct TrackFrame {
   std::vector<TrackedPoint> points;
   bool has_homography = false;  // reference-frame mode: H maps reference -> current
   double homography[9] = {};    // row-major
+  // Semi-dense XFeat* matches carry a confidence per point (the largest of the refinement's 64
+  // offset probabilities, in (0.25, 1]); sparse matches have none (confidence 0).
+  bool has_confidence = false;
 };
 
 }  // namespace xfeat

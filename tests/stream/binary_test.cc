@@ -1,5 +1,6 @@
-// Binary framing: byte layout as documented, bit-exact round trips, and detection of corrupted,
-// truncated and foreign frames.
+// Binary framing: byte layout as documented (with and without XFeat* confidences), bit-exact round
+// trips (confidences within their 1/65535 quantisation), and detection of corrupted, truncated and
+// foreign frames.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -68,14 +69,33 @@ TEST(Binary, LayoutIsTheDocumentedOne) {
                                   static_cast<uint8_t>(crc >> 24)}));
 }
 
+// Header flag bit 1, and the confidence in record flag bits 16-31 next to the inlier bit.
+TEST(Binary, ConfidenceSitsInTheRecordFlagsHighBits) {
+  TrackFrame f(2);
+  f.count = 2;
+  f.points[0] = {1, 0, 0, 0, 0, 1, true, 1.0f};
+  f.points[1] = {2, 0, 0, 0, 0, 1, false, 0.5f};
+  f.has_confidence = true;
+  const std::vector<uint8_t> b = encode(f);
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 6, b.begin() + 8)), (std::vector<uint8_t>{2, 0}));
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 104 + 24, b.begin() + 104 + 28)),
+            (std::vector<uint8_t>{1, 0, 0xFF, 0xFF}));  // inlier, 65535
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 132 + 24, b.begin() + 132 + 28)),
+            (std::vector<uint8_t>{0, 0, 0x00, 0x80}));  // round(0.5 * 65535) = 32768
+  EXPECT_EQ(binary_confidence_bits(2.0f), binary_confidence_bits(1.0f)) << "clamped to [0, 1]";
+  EXPECT_EQ(binary_confidence_bits(-1.0f), 0u);
+}
+
 TEST(Binary, RoundTripsRandomFramesBitExactly) {
   const int counts[] = {0, 1, 3, 250, 4096};
   uint32_t seed = 100;
   for (int count : counts) {
     for (int with_h = 0; with_h < 2; ++with_h) {
-      SCOPED_TRACE(::testing::Message() << "count " << count << " homography " << with_h);
+      const bool with_confidence = with_h != 0 && count % 2 == 1;  // XFeat* runs in reference mode
+      SCOPED_TRACE(::testing::Message() << "count " << count << " homography " << with_h << " confidence "
+                                        << with_confidence);
       TrackFrame sent(4096), back(4096);
-      fill_random_frame(seed++, count, with_h != 0, &sent);
+      fill_random_frame(seed++, count, with_h != 0, &sent, with_confidence);
       const std::vector<uint8_t> bytes = encode(sent);
       ASSERT_EQ(bytes.size(), binary_frame_bytes(count));
       size_t size = 0;
@@ -95,6 +115,9 @@ TEST(Binary, RoundTripsRandomFramesBitExactly) {
       }
       EXPECT_EQ(back.has_homography, sent.has_homography);
       for (int i = 0; i < 9; ++i) EXPECT_EQ(back.homography[i], sent.homography[i]);
+      ASSERT_EQ(back.has_confidence, sent.has_confidence);
+      for (int i = 0; i < count && with_confidence; ++i)
+        ASSERT_NEAR(back.points[i].confidence, sent.points[i].confidence, 0.5 / 65535 + 1e-7) << "track " << i;
     }
   }
 }

@@ -1,5 +1,6 @@
 // JSON Lines: the exact documented text for a small frame, writer -> parser round trips on random
-// frames (0 to 4096 tracks, with and without homography), and the parser's refusals.
+// frames (0 to 4096 tracks, with and without homography and XFeat* confidences), and the parser's
+// refusals.
 #include <gtest/gtest.h>
 
 #include <cfloat>
@@ -65,6 +66,27 @@ TEST(Jsonl, MatchesTheDocumentedExample) {
             "\"tracks\":[],\"homography\":[1,0,12.5,0,1,-3.25,0,0,1]}\n");
 }
 
+TEST(Jsonl, XFeatStarFramesCarryOneConfidencePerTrack) {
+  TrackFrame f = documented_example();
+  f.has_confidence = true;
+  f.points[0].confidence = 0.875f;
+  f.points[1].confidence = 0.2578125f;  // exact floats: 3 decimals round them without ties
+  const std::string line = format(f, /*reference_mode=*/true);
+  EXPECT_EQ(line,
+            "{\"frame\":12,\"t_capture_us\":1305031102175304,\"latency_ms\":18.250,\"count\":2,"
+            "\"tracks\":[[7,101.250,55.500,100.875,55.125,3,1],"
+            "[9,300.000,17.062,301.500,16.938,1,0]],\"confidence\":[0.875,0.258],\"homography\":null}\n");
+  TrackFrame back(4);
+  ASSERT_TRUE(parse_jsonl(line.data(), line.size(), &back).is_ok());
+  EXPECT_TRUE(back.has_confidence);
+  EXPECT_FLOAT_EQ(back.points[0].confidence, 0.875f);
+  EXPECT_FLOAT_EQ(back.points[1].confidence, 0.258f);
+  // A sparse frame read into the same storage has none.
+  const std::string sparse = format(documented_example());
+  ASSERT_TRUE(parse_jsonl(sparse.data(), sparse.size(), &back).is_ok());
+  EXPECT_FALSE(back.has_confidence);
+}
+
 void expect_same_frame(const TrackFrame& a, const TrackFrame& b) {
   ASSERT_EQ(a.frame, b.frame);
   EXPECT_EQ(a.t_capture_us, b.t_capture_us);
@@ -83,6 +105,10 @@ void expect_same_frame(const TrackFrame& a, const TrackFrame& b) {
   }
   ASSERT_EQ(a.has_homography, b.has_homography);
   for (int i = 0; i < 9; ++i) EXPECT_EQ(a.homography[i], b.homography[i]) << "h" << i;  // exact
+  ASSERT_EQ(a.has_confidence, b.has_confidence);
+  if (a.has_confidence) {
+    for (int i = 0; i < a.count; ++i) EXPECT_NEAR(a.points[i].confidence, b.points[i].confidence, kPixelTolerance);
+  }
 }
 
 TEST(Jsonl, RoundTripsRandomFrames) {
@@ -91,10 +117,13 @@ TEST(Jsonl, RoundTripsRandomFrames) {
   for (int count : counts) {
     for (int with_h = 0; with_h < 2; ++with_h) {
       for (int reference_mode = 0; reference_mode < 2; ++reference_mode) {
+        // XFeat* tracking is reference-frame mode only: confidences come with it.
+        const bool with_confidence = reference_mode != 0 && count % 2 == 1;
         SCOPED_TRACE(::testing::Message() << "count " << count << " homography " << with_h
-                                          << " reference_mode " << reference_mode);
+                                          << " reference_mode " << reference_mode << " confidence "
+                                          << with_confidence);
         TrackFrame sent(4096), received(4096);
-        fill_random_frame(seed++, count, with_h != 0, &sent);
+        fill_random_frame(seed++, count, with_h != 0, &sent, with_confidence);
         const std::string line = format(sent, reference_mode != 0);
         ASSERT_EQ(line.back(), '\n');
         ASSERT_EQ(line.find('\n'), line.size() - 1) << "one frame, one line";
@@ -114,9 +143,10 @@ TEST(Jsonl, WorstCaseValuesFitTheDocumentedBound) {
   f.latency_ms = -FLT_MAX;
   f.count = f.capacity();
   for (TrackedPoint& p : f.points) {
-    p = {UINT32_MAX, -FLT_MAX, -999999.9f, -1.17549435e-38f, -FLT_MAX, INT32_MIN, true};
+    p = {UINT32_MAX, -FLT_MAX, -999999.9f, -1.17549435e-38f, -FLT_MAX, INT32_MIN, true, -FLT_MAX};
   }
   f.has_homography = true;
+  f.has_confidence = true;
   for (double& h : f.homography) h = -2.2250738585072014e-308;
   std::vector<char> buf(jsonl_max_bytes(f.capacity()));
   size_t length = 0;
@@ -186,6 +216,9 @@ TEST(Jsonl, ParserRefusesMalformedLines) {
       "{\"frame\":1,\"t_capture_us\":2,\"latency_ms\":3,\"tracks\":[[1,2,3,4,5,6]]}",
       "{\"frame\":1,\"t_capture_us\":2,\"latency_ms\":3,\"tracks\":[[1,2,3,4,5,6,2]]}",
       "{\"frame\":1,\"t_capture_us\":2,\"latency_ms\":3,\"tracks\":[],\"homography\":[1,2]}",
+      "{\"frame\":1,\"t_capture_us\":2,\"latency_ms\":3,\"tracks\":[],\"confidence\":[0.5]}",  // one too many
+      "{\"frame\":1,\"t_capture_us\":2,\"latency_ms\":3,\"confidence\":[],\"tracks\":[[1,2,3,4,5,6,1]]}",
+      "{\"frame\":1,\"t_capture_us\":2,\"latency_ms\":3,\"tracks\":[],\"confidence\":0.5}",
       "{\"frame\":1,\"t_capture_us\":2,\"latency_ms\":3,\"tracks\":[]} x",
       "{\"frame\":1,\"t_capture_us\":2,\"latency_ms\":3,\"tracks\":[[1,2,3,4,5,6,1]",  // cut
   };

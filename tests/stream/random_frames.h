@@ -9,7 +9,9 @@
 
 namespace xfeat::stream::testing {
 
-inline void fill_random_frame(uint32_t seed, int count, bool with_homography, TrackFrame* f) {
+// with_confidence: XFeat*'s per-point confidences in (0.25, 1]; otherwise none (0).
+inline void fill_random_frame(uint32_t seed, int count, bool with_homography, TrackFrame* f,
+                              bool with_confidence = false) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> px(-5.0f, 645.0f);  // a little outside 640x480 too
   std::uniform_real_distribution<float> jitter(-3.0f, 3.0f);
@@ -27,7 +29,9 @@ inline void fill_random_frame(uint32_t seed, int count, bool with_homography, Tr
     p.prev_y = p.y + jitter(rng);
     p.age = static_cast<int32_t>(rng() % 1000) + 1;
     p.inlier = (rng() & 1u) != 0;
+    p.confidence = with_confidence ? std::uniform_real_distribution<float>(0.25f, 1.0f)(rng) : 0.0f;
   }
+  f->has_confidence = with_confidence;
   f->has_homography = with_homography;
   for (int i = 0; i < 9; ++i) f->homography[i] = with_homography ? h(rng) * (i >= 6 ? 1e-4 : 1) : 0;
 }
