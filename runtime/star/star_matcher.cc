@@ -88,6 +88,8 @@ void StarMatcher::refine(const DenseFeatures& a, const DenseFeatures& b, int fir
     o.x1 = b.xy[2 * m.i1];
     o.y1 = b.xy[2 * m.i1 + 1];
     o.confidence = confidence;
+    o.i0 = m.i0;
+    o.i1 = m.i1;
   }
 }
 

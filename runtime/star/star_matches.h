@@ -2,6 +2,7 @@
 // per pair never allocates.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "runtime/star/dense_features.h"
@@ -12,6 +13,7 @@ struct StarMatch {
   float x0, y0;      // first frame, refined: coarse cell corner + predicted offset, frame pixels
   float x1, y1;      // second frame: its coarse cell corner, frame pixels
   float confidence;  // refinement confidence: the largest of the 64 offset probabilities
+  int32_t i0, i1;    // the matched points' indices in the first and the second DenseFeatures
 };
 
 struct StarMatches {

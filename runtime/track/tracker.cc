@@ -44,8 +44,14 @@ Status Tracker::check_features(const Features& f, const char* what) const {
 
 void Tracker::store_anchor(const Features& f) {
   anchor_count_ = f.count;
+  anchor_has_descriptors_ = true;
   std::copy_n(f.xy.begin(), 2 * static_cast<size_t>(f.count), anchor_xy_.begin());
   std::copy_n(f.descriptors.begin(), kDescriptorDim * static_cast<size_t>(f.count), anchor_descriptors_.begin());
+}
+
+void Tracker::clear_anchor_tracks(int points) {
+  std::fill_n(anchor_ids_.begin(), points, kNoTrackId);
+  std::fill_n(anchor_ages_.begin(), points, 0);
 }
 
 Status Tracker::set_reference(const Features& reference) {
@@ -54,8 +60,20 @@ Status Tracker::set_reference(const Features& reference) {
   }
   if (Status s = check_features(reference, "the reference"); !s) return s;
   store_anchor(reference);
-  std::fill_n(anchor_ids_.begin(), reference.count, kNoTrackId);
-  std::fill_n(anchor_ages_.begin(), reference.count, 0);
+  clear_anchor_tracks(reference.count);
+  return Status::ok();
+}
+
+Status Tracker::set_reference_points(int points) {
+  if (options_.mode != TrackingMode::kReferenceFrame) {
+    return Status::error("Tracker::set_reference_points: the tracker is in previous-frame mode");
+  }
+  if (points < 0 || points > options_.capacity) {
+    return Status::error("Tracker: the reference has %d points, tracker capacity %d", points, options_.capacity);
+  }
+  anchor_count_ = points;
+  anchor_has_descriptors_ = false;
+  clear_anchor_tracks(points);
   return Status::ok();
 }
 
@@ -87,23 +105,31 @@ Status Tracker::verify(int n, TrackFrame* out) {
   return Status::ok();
 }
 
-Status Tracker::update(const Features& current, TrackFrame* out) {
+Status Tracker::begin_update(TrackFrame* out) {
   if (out == nullptr) return Status::error("Tracker::update: no output");
   out->count = 0;
   out->has_homography = false;
+  out->has_confidence = false;
   std::fill(out->homography, out->homography + 9, 0.0);
   if (out->capacity() < options_.capacity) {
     return Status::error("Tracker::update: output holds %d points, tracker capacity %d", out->capacity(),
                          options_.capacity);
   }
+  return Status::ok();
+}
+
+Status Tracker::update(const Features& current, TrackFrame* out) {
+  if (Status s = begin_update(out); !s) return s;
   if (Status s = check_features(current, "the frame"); !s) return s;
+  if (anchor_count_ >= 0 && !anchor_has_descriptors_) {
+    return Status::error("Tracker::update: the reference has no descriptors (set_reference_points): use "
+                         "update_with_matches");
+  }
   out->frame = frame_index_++;
 
-  const bool reference_mode = options_.mode == TrackingMode::kReferenceFrame;
   if (anchor_count_ < 0) {  // first frame: nothing to match yet
     store_anchor(current);
-    std::fill_n(anchor_ids_.begin(), current.count, kNoTrackId);
-    std::fill_n(anchor_ages_.begin(), current.count, 0);
+    clear_anchor_tracks(current.count);
     return Status::ok();
   }
 
@@ -113,11 +139,6 @@ Status Tracker::update(const Features& current, TrackFrame* out) {
     return s;
   }
   const int n = matches_.count;
-  // Every match may start a track: check the id space before changing any state.
-  if (static_cast<uint64_t>(next_track_id_) + static_cast<uint64_t>(n) > kNoTrackId) {
-    return Status::error("Tracker::update: track ids exhausted (%u handed out)", next_track_id_);
-  }
-
   for (int k = 0; k < n; ++k) {
     const Match& m = matches_.pairs[k];
     const float* a = anchor_xy_.data() + 2 * static_cast<size_t>(m.i0);
@@ -129,12 +150,62 @@ Status Tracker::update(const Features& current, TrackFrame* out) {
     p.y = c[1];
     p.prev_x = a[0];
     p.prev_y = a[1];
+    p.confidence = 0.0f;  // sparse matches have none
+  }
+  if (Status s = assign_tracks(n, current.count, out); !s) return s;
+  if (options_.mode == TrackingMode::kPreviousFrame) store_anchor(current);
+  return Status::ok();
+}
+
+Status Tracker::update_with_matches(const ReferenceMatch* matches, int n, TrackFrame* out) {
+  if (Status s = begin_update(out); !s) return s;
+  if (options_.mode != TrackingMode::kReferenceFrame) {
+    return Status::error("Tracker::update_with_matches: the tracker is in previous-frame mode");
+  }
+  if (anchor_count_ < 0) return Status::error("Tracker::update_with_matches: no reference set");
+  if (n < 0 || n > options_.capacity || (n > 0 && matches == nullptr)) {
+    return Status::error("Tracker::update_with_matches: %d matches, tracker capacity %d", n, options_.capacity);
+  }
+  // Each reference point continues one track: an index out of range, or twice, is refused before
+  // any state changes (next_ages_, rewritten by assign_tracks, marks the points seen).
+  std::fill_n(next_ages_.begin(), anchor_count_, 0);
+  for (int k = 0; k < n; ++k) {
+    const int32_t r = matches[k].reference_point;
+    if (r < 0 || r >= anchor_count_ || next_ages_[r] != 0) {
+      return Status::error("Tracker::update_with_matches: match %d names reference point %d (of %d) %s", k, r,
+                           anchor_count_, r < 0 || r >= anchor_count_ ? "out of range" : "twice");
+    }
+    next_ages_[r] = 1;
+  }
+  out->frame = frame_index_++;
+  for (int k = 0; k < n; ++k) {
+    const ReferenceMatch& m = matches[k];
+    matches_.pairs[k] = Match{m.reference_point, k, 0.0f};
+    p0_[k] = Eigen::Vector2d(m.reference_x, m.reference_y);
+    p1_[k] = Eigen::Vector2d(m.x, m.y);
+    TrackedPoint& p = out->points[k];
+    p.x = m.x;
+    p.y = m.y;
+    p.prev_x = m.reference_x;
+    p.prev_y = m.reference_y;
+    p.confidence = m.confidence;
+  }
+  matches_.count = n;
+  out->has_confidence = true;
+  return assign_tracks(n, /*current_count: ids stay with the reference*/ 0, out);
+}
+
+Status Tracker::assign_tracks(int n, int current_count, TrackFrame* out) {
+  // Every match may start a track: check the id space before changing any state.
+  if (static_cast<uint64_t>(next_track_id_) + static_cast<uint64_t>(n) > kNoTrackId) {
+    return Status::error("Tracker::update: track ids exhausted (%u handed out)", next_track_id_);
   }
   if (Status s = verify(n, out); !s) return s;
 
   // Ids and ages. Previous-frame mode: the current keypoints inherit them (next_*), then become
   // the anchor. Reference mode: the reference keypoints keep their ids; unmatched ones lose their age.
-  const int targets = reference_mode ? anchor_count_ : current.count;
+  const bool reference_mode = options_.mode == TrackingMode::kReferenceFrame;
+  const int targets = reference_mode ? anchor_count_ : current_count;
   std::fill_n(next_ids_.begin(), targets, kNoTrackId);
   std::fill_n(next_ages_.begin(), targets, 0);
   for (int k = 0; k < n; ++k) {
@@ -155,8 +226,6 @@ Status Tracker::update(const Features& current, TrackFrame* out) {
     for (int i = 0; i < anchor_count_; ++i) {
       if (next_ids_[i] == kNoTrackId) next_ids_[i] = anchor_ids_[i];
     }
-  } else {
-    store_anchor(current);
   }
   std::swap(anchor_ids_, next_ids_);
   std::swap(anchor_ages_, next_ages_);

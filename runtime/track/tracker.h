@@ -15,6 +15,11 @@
 // fundamental matrix; reference-frame mode always flags them by its homography. Tracks follow all
 // mutual matches; the flag only reports the verification.
 //
+// Reference-frame mode also takes matches made elsewhere (XFeat*'s semi-dense matcher,
+// runtime/star/star_reference_tracker.h): set_reference_points() names a reference of N points
+// without descriptors, and update_with_matches() gives each frame's matches to it the same ids,
+// ages, inlier flags and homography.
+//
 // Storage is fixed at construction; update() never allocates.
 //
 //   Tracker tracker(TrackerOptions{});
@@ -40,6 +45,14 @@ namespace xfeat {
 enum class TrackingMode {
   kPreviousFrame,   // match each frame to the one before
   kReferenceFrame,  // match each frame to a fixed reference, report the homography to it
+};
+
+// A match to the reference frame made outside the tracker, for update_with_matches().
+struct ReferenceMatch {
+  int32_t reference_point;         // index of the reference frame's point: the track it continues
+  float x, y;                      // the matched position in the current frame
+  float reference_x, reference_y;  // the reference point's position
+  float confidence;                // reported as TrackedPoint::confidence
 };
 
 struct TrackerOptions {
@@ -78,6 +91,17 @@ class Tracker {
   // ids when first matched. An error in previous-frame mode.
   Status set_reference(const Features& reference);
 
+  // Reference-frame mode with matches made elsewhere: the reference is now `points` points
+  // (<= capacity()) known only by index; their ids are handed out when first matched. update()
+  // with features refuses such a reference (it has no descriptors to match).
+  Status set_reference_points(int points);
+
+  // Reference-frame mode: writes the n matches (n <= capacity(), distinct reference points of the
+  // current reference) to out as update() does, in their order: [track_id, x, y, prev_x =
+  // reference_x, prev_y = reference_y, age, inlier] with the confidence (has_confidence), and the
+  // homography reference -> current fitted to them.
+  Status update_with_matches(const ReferenceMatch* matches, int n, TrackFrame* out);
+
   // Forgets the previous (reference) frame: the next update() starts afresh. Ids stay unique.
   void reset() { anchor_count_ = -1; }
 
@@ -86,8 +110,15 @@ class Tracker {
 
  private:
   Status check_features(const Features& f, const char* what) const;
+  // Clears out and checks its capacity; then counts the update.
+  Status begin_update(TrackFrame* out);
   void store_anchor(const Features& f);
+  void clear_anchor_tracks(int points);
   Status verify(int n, TrackFrame* out);
+  // The shared end of both updates, for the n matches in matches_ (i0: the anchor's point) whose
+  // positions are in p0_, p1_ and out->points: verification, ids and ages (carried by the anchor's
+  // points in reference mode, by the current frame's `current_count` points otherwise).
+  Status assign_tracks(int n, int current_count, TrackFrame* out);
 
   TrackerOptions options_;
   MnnMatcher matcher_;
@@ -98,6 +129,7 @@ class Tracker {
 
   // The anchor: the frame matches go to (the previous frame, or the reference). -1 = none yet.
   int anchor_count_ = -1;
+  bool anchor_has_descriptors_ = false;    // false after set_reference_points()
   std::vector<float> anchor_xy_;           // [capacity][2]
   std::vector<float> anchor_descriptors_;  // [capacity][64]
   std::vector<uint32_t> anchor_ids_;       // [capacity] kNoTrackId until first matched

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "runtime/star/star_matcher.h"
+#include "tests/star/stand_in_fine_matcher.h"
 
 namespace xfeat {
 namespace {
@@ -28,16 +29,7 @@ void fake_mlp(int rows, const float* in, float*, float*, float* out, ThreadPool&
   }
 }
 
-FineMatcherDesc fake_desc() {
-  FineMatcherDesc d{};
-  d.available = true;
-  d.input_dim = 128;
-  d.output_dim = 64;
-  d.hidden_dim = 512;
-  d.layer_count = 0;
-  d.run = fake_mlp;
-  return d;
-}
+FineMatcherDesc fake_desc() { return testing::stand_in_fine_matcher(fake_mlp); }
 
 DenseFeatures points(float x_offset, float inv_scale) {
   DenseFeatures f(kPoints);

@@ -1,7 +1,8 @@
 // Tracker invariants on synthetic sequences (tests/track/synthetic_sequence.h): ids unique in a
 // frame, persistent along a point, age +1 per frame, a lost-then-found point gets a new id, ids
 // never reused; inlier flags under homography verification; reference-frame mode with its
-// homography and stable per-reference-keypoint ids; argument errors.
+// homography and stable per-reference-keypoint ids, from its own matches and from matches made
+// elsewhere (update_with_matches, as XFeat* tracking uses it); argument errors.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -177,15 +178,28 @@ TEST(Tracker, VerificationWithTooFewMatchesFlagsNothing) {
   for (int k = 0; k < out.count; ++k) EXPECT_FALSE(out.points[k].inlier);  // 5 < 8: unverified
 }
 
-TEST(Tracker, ReferenceModeReportsHomographyAndStableIds) {
+TrackerOptions demo_options() {
   TrackerOptions options = TrackerOptions::realtime_demo();
   options.capacity = kCapacity;
-  Tracker tracker(options);
-  TrackFrame out(kCapacity);
-  Features reference(kCapacity), f(kCapacity);
+  return options;
+}
+
+// Reference-frame mode with the real-time demo's settings; `reference` is the synthetic scene
+// seen through the identity, all points visible.
+class ReferenceMode : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    seq.frame(Eigen::Matrix3d::Identity(), [](int) { return true; }, kDescriptorNoise, &reference, &reference_points);
+  }
+
+  Tracker tracker{demo_options()};
+  TrackFrame out{kCapacity};
+  Features reference{kCapacity}, f{kCapacity};
   std::vector<int> reference_points, point_of;
-  testing::SyntheticSequence seq(kPoints, 4);
-  seq.frame(Eigen::Matrix3d::Identity(), [](int) { return true; }, kDescriptorNoise, &reference, &reference_points);
+  testing::SyntheticSequence seq{kPoints, 4};
+};
+
+TEST_F(ReferenceMode, ReportsHomographyAndStableIds) {
   const PositionIndex reference_index = index_positions(reference, reference_points);
   ASSERT_TRUE(tracker.update(reference, &out).is_ok());  // the first frame becomes the reference
   EXPECT_EQ(out.count, 0);
@@ -249,6 +263,84 @@ TEST(Tracker, ReferenceModeReportsHomographyAndStableIds) {
     EXPECT_GT(out.points[k].track_id, highest);
     EXPECT_EQ(out.points[k].age, 1);
   }
+}
+
+// Matches made elsewhere, from the synthetic frame `f` to `reference`: each visible point to its
+// reference keypoint, confidence 0.5 + k / 1000 for the k-th.
+std::vector<ReferenceMatch> matches_to_reference(const Features& reference, const std::vector<int>& reference_points,
+                                                 const Features& f, const std::vector<int>& point_of) {
+  std::map<int, int> reference_index;  // scene point -> reference keypoint
+  for (size_t r = 0; r < reference_points.size(); ++r) reference_index[reference_points[r]] = static_cast<int>(r);
+  std::vector<ReferenceMatch> matches;
+  for (int k = 0; k < f.count; ++k) {
+    const int r = reference_index.at(point_of[k]);
+    matches.push_back({r, f.xy[2 * k], f.xy[2 * k + 1], reference.xy[2 * r], reference.xy[2 * r + 1], 0.5f + k / 1000.0f});
+  }
+  return matches;
+}
+
+TEST_F(ReferenceMode, MatchesMadeElsewhereGetReferenceIdsAgesAndHomography) {
+  ASSERT_TRUE(tracker.set_reference_points(reference.count).is_ok());
+  EXPECT_FALSE(tracker.update(reference, &out).is_ok()) << "a reference without descriptors cannot match features";
+
+  std::map<int, uint32_t> id_of;  // reference keypoint -> id
+  for (int t = 1; t < 4; ++t) {
+    const Eigen::Matrix3d h = motion(t);
+    // Points 250.. are hidden in frame 2: same id when they come back, age from 1.
+    seq.frame(h, [t](int p) { return p < 250 || t != 2; }, kDescriptorNoise, &f, &point_of);
+    const std::vector<ReferenceMatch> matches = matches_to_reference(reference, reference_points, f, point_of);
+    ASSERT_TRUE(tracker.update_with_matches(matches.data(), static_cast<int>(matches.size()), &out).is_ok());
+    ASSERT_TRUE(out.has_homography) << "frame " << t;
+    EXPECT_LT(corner_error(out.homography, h), 0.05) << "frame " << t;
+    EXPECT_TRUE(out.has_confidence);
+    ASSERT_EQ(out.count, static_cast<int>(matches.size()));
+    std::set<uint32_t> ids;
+    for (int k = 0; k < out.count; ++k) {
+      const TrackedPoint& p = out.points[k];
+      const ReferenceMatch& m = matches[k];  // in the matches' order
+      EXPECT_EQ(p.x, m.x);
+      EXPECT_EQ(p.prev_x, m.reference_x);
+      EXPECT_EQ(p.prev_y, m.reference_y);
+      EXPECT_EQ(p.confidence, m.confidence);
+      EXPECT_TRUE(p.inlier);
+      EXPECT_TRUE(ids.insert(p.track_id).second);
+      const bool back_after_gap = point_of[k] >= 250 && t == 3;
+      EXPECT_EQ(p.age, back_after_gap ? 1 : t) << "frame " << t;
+      if (id_of.count(m.reference_point)) {
+        EXPECT_EQ(p.track_id, id_of[m.reference_point]);
+      }
+      id_of[m.reference_point] = p.track_id;
+    }
+  }
+  EXPECT_EQ(id_of.size(), static_cast<size_t>(kPoints));
+  EXPECT_EQ(tracker.next_track_id(), static_cast<uint32_t>(kPoints));
+
+  // Refused, with no state changed: a point out of range, a point twice, too many matches.
+  seq.frame(motion(1), [](int) { return true; }, kDescriptorNoise, &f, &point_of);
+  std::vector<ReferenceMatch> bad = matches_to_reference(reference, reference_points, f, point_of);
+  bad[3].reference_point = kPoints;
+  EXPECT_FALSE(tracker.update_with_matches(bad.data(), static_cast<int>(bad.size()), &out).is_ok());
+  bad[3].reference_point = bad[4].reference_point;
+  EXPECT_FALSE(tracker.update_with_matches(bad.data(), static_cast<int>(bad.size()), &out).is_ok());
+  EXPECT_FALSE(tracker.update_with_matches(bad.data(), kCapacity + 1, &out).is_ok());
+  EXPECT_FALSE(tracker.set_reference_points(kCapacity + 1).is_ok());
+  EXPECT_EQ(tracker.next_track_id(), static_cast<uint32_t>(kPoints));
+}
+
+TEST(Tracker, MatchesMadeElsewhereNeedAReferenceFrame) {
+  TrackerOptions options;
+  options.capacity = 16;
+  Tracker previous_mode(options);
+  TrackFrame out(16);
+  const ReferenceMatch m{0, 1, 2, 3, 4, 0.5f};
+  EXPECT_FALSE(previous_mode.set_reference_points(4).is_ok());
+  EXPECT_FALSE(previous_mode.update_with_matches(&m, 1, &out).is_ok());
+  options.mode = TrackingMode::kReferenceFrame;
+  Tracker reference_mode(options);
+  EXPECT_FALSE(reference_mode.update_with_matches(&m, 1, &out).is_ok()) << "no reference yet";
+  ASSERT_TRUE(reference_mode.set_reference_points(4).is_ok());
+  EXPECT_TRUE(reference_mode.update_with_matches(&m, 1, &out).is_ok());
+  EXPECT_EQ(out.count, 1);
 }
 
 TEST(Tracker, ResetForgetsThePreviousFrameButNotTheIds) {
