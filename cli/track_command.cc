@@ -1,6 +1,8 @@
 // `xfeat track`: frames in (image sequence, raw pipe, camera), tracked matches out, continuously.
 #include <sys/stat.h>
 
+#include <Eigen/Core>
+#include <Eigen/LU>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -100,6 +102,9 @@ class FrameFeed {
   bool live_ = false;
 };
 
+// Points and the homography from the graph's frame pixels to the source's: p_source = A p_frame
+// with A = [to_source_x 0 x0; 0 to_source_y y0; 0 0 1], so H becomes A H A^-1 (scaled to H22 = 1
+// as the tracker reports it).
 void to_source_pixels(const capture::SourceGeometry& g, TrackFrame* f) {
   for (int i = 0; i < f->count; ++i) {
     TrackedPoint& p = f->points[i];
@@ -108,6 +113,12 @@ void to_source_pixels(const capture::SourceGeometry& g, TrackFrame* f) {
     p.prev_x = g.x0 + p.prev_x * g.to_source_x;
     p.prev_y = g.y0 + p.prev_y * g.to_source_y;
   }
+  if (!f->has_homography) return;
+  Eigen::Matrix3d a;
+  a << g.to_source_x, 0, g.x0, 0, g.to_source_y, g.y0, 0, 0, 1;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> h(f->homography);
+  const Eigen::Matrix3d in_source = a * h * a.inverse();
+  h = in_source / in_source(2, 2);
 }
 
 Status parse_options(const CommandLine& cl, ExtractorOptions* ex, TrackerOptions* tr, int* reference_frame,

@@ -96,6 +96,28 @@ const TrackRun& tum_run(bool binary) {
 
 bool inside_source(float x, float y) { return x >= 0 && x < kTumWidth && y >= 0 && y < kTumHeight; }
 
+// Where H (row-major, source pixels) takes (x, y).
+std::pair<double, double> map_point(const double* h, double x, double y) {
+  const double w = h[6] * x + h[7] * y + h[8];
+  return {(h[0] * x + h[1] * y + h[2]) / w, (h[3] * x + h[4] * y + h[5]) / w};
+}
+
+// Reference-frame mode's RANSAC threshold, 4 px of the 480x360 graph frame, in TUM's 640x480
+// source pixels (plus the JSONL rounding).
+constexpr double kInlierThresholdSourcePx = 4.0 * 640 / 480 + 0.01;
+
+// The largest distance from H(prev_x, prev_y) to (x, y) over the frame's inliers: H and the
+// points must be in the same (source) pixels for it to stay under the threshold.
+double max_inlier_reprojection(const StreamFrame& f) {
+  double worst = 0.0;
+  for (const TrackedPoint& p : f.tracks) {
+    if (!p.inlier) continue;
+    const auto [x, y] = map_point(f.homography, p.prev_x, p.prev_y);
+    worst = std::max(worst, std::hypot(x - p.x, y - p.y));
+  }
+  return worst;
+}
+
 TEST(TrackCli, HelpDescribesEveryOption) {
   const auto r = run_command(kXfeat + " track --help");
   EXPECT_EQ(r.exit_code, 0);
@@ -222,6 +244,7 @@ TEST(TrackCli, ReferenceFrameModeReportsHomographiesAndFixedReferencePoints) {
     if (f.has_homography) {
       EXPECT_TRUE(std::isfinite(f.homography[0]) && std::isfinite(f.homography[8]));
       EXPECT_NE(f.homography[8], 0.0);
+      EXPECT_LE(max_inlier_reprojection(f), kInlierThresholdSourcePx) << "H maps source pixels, as the points";
     }
     EXPECT_GT(f.tracks.size(), 100u);
     for (const TrackedPoint& p : f.tracks) {
