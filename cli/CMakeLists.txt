@@ -10,6 +10,8 @@ add_executable(xfeat
   match_command.cc
   star_match.cc
   track_command.cc
+  sparse_track_pipeline.cc
+  star_track_pipeline.cc
   track_drawing.cc
   devices_command.cc)
 target_link_libraries(xfeat PRIVATE

@@ -11,6 +11,7 @@
 #include "cli/command_line.h"
 #include "cli/commands.h"
 #include "cli/track_drawing.h"
+#include "cli/track_pipeline.h"
 #include "platform/capture/capture_thread.h"
 #include "platform/capture/frame_source_uri.h"
 #include "platform/capture/monotonic_clock.h"
@@ -20,14 +21,13 @@
 #include "platform/stream/open_sink.h"
 #include "runtime/extractor.h"
 #include "runtime/track/tracker.h"
-#include "xfeat_model.h"
 
 namespace xfeat::cli {
 namespace {
 
 constexpr char kHelp[] =
     "usage: xfeat track [--source URI] [--out -|FILE|tcp://HOST:PORT] [--format jsonl|bin]\n"
-    "                   [--draw DIR] [--reference-frame N] [--max-frames N] [--top-k N]\n"
+    "                   [--draw DIR] [--reference-frame N [--star]] [--max-frames N] [--top-k N]\n"
     "                   [--min-cossim C] [--verify none|homography|fundamental] [--quiet]\n"
     "\n"
     "Extracts XFeat features from every frame, matches each frame to the previous one (or to a\n"
@@ -42,7 +42,14 @@ constexpr char kHelp[] =
     "                   connect; a slow client loses frames, counted, and never stalls tracking)\n"
     "  --format F       jsonl (default) or bin (binary frames with CRC32)\n"
     "  --draw DIR       write a PNG per frame with track trails into DIR (created if missing)\n"
-    "  --reference-frame N   match every frame to frame N and report the homography to it\n"
+    "  --reference-frame N   match every frame to frame N and report the homography to it; frames\n"
+    "                   before N are read, not tracked\n"
+    "  --star           with --reference-frame only: semi-dense XFeat* matches to frame N (match_star:\n"
+    "                   scales 0.6 and 1.3, top-k 10000): x, y refined in each frame, prev_x, prev_y\n"
+    "                   frame N's cell position, a confidence per match in the stream; frame N's dense\n"
+    "                   features are extracted once. Without --reference-frame it is an error: the\n"
+    "                   refined points are not keypoints of the next frame, so nothing chains from\n"
+    "                   frame to frame. --top-k and --min-cossim do not apply\n"
     "  --max-frames N   stop after N frames\n"
     "  --top-k N        keypoints per frame (default and maximum: the build's capacity)\n"
     "  --min-cossim C   minimum descriptor similarity of a match (default none; 0.82 in reference mode)\n"
@@ -137,6 +144,10 @@ Status parse_options(const CommandLine& cl, ExtractorOptions* ex, TrackerOptions
     s = Status::error("--verify takes none, homography or fundamental, got '%s'", verify.c_str());
   if (s && *reference_frame >= 0 && verify != "none")
     s = Status::error("--verify applies to frame-to-frame tracking; reference-frame mode always fits a homography");
+  if (s && cl.has("--star") && *reference_frame < 0)
+    s = Status::error("--star tracks to a reference frame only: add --reference-frame N (see --help)");
+  if (s && cl.has("--star") && (cl.has("--top-k") || cl.has("--min-cossim")))
+    s = Status::error("--star takes neither --top-k nor --min-cossim");
   return s;
 }
 
@@ -146,8 +157,8 @@ int track_command(int argc, char** argv) {
   CommandLine cl;
   Status s = cl.parse(argc, argv,
                       {{"--source", true}, {"--out", true}, {"--format", true}, {"--draw", true},
-                       {"--reference-frame", true}, {"--max-frames", true}, {"--top-k", true}, {"--min-cossim", true},
-                       {"--verify", true}, {"--quiet", false}, {"--help", false}});
+                       {"--reference-frame", true}, {"--star", false}, {"--max-frames", true}, {"--top-k", true},
+                       {"--min-cossim", true}, {"--verify", true}, {"--quiet", false}, {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -174,9 +185,10 @@ int track_command(int argc, char** argv) {
   if (!s) return fail("track", s);
   if (reference_frame >= 0) tr_options.mode = TrackingMode::kReferenceFrame;
 
-  Extractor extractor(model::default_graph(), ex_options);
+  const std::unique_ptr<TrackPipeline> pipeline =
+      cl.has("--star") ? make_star_track_pipeline() : make_sparse_track_pipeline(ex_options, tr_options);
   FrameFeed feed;
-  s = feed.open(source_uri, extractor.frame_width(), extractor.frame_height());
+  s = feed.open(source_uri, pipeline->frame_width(), pipeline->frame_height());
   // The first frame is read before any output exists, so a source that fails at once (missing
   // device, unreadable first image) leaves no empty stream file or drawing directory behind.
   capture::CapturedFrame frame;
@@ -191,10 +203,8 @@ int track_command(int argc, char** argv) {
   const bool quiet = cl.has("--quiet");
   if (!quiet) std::fprintf(stderr, "xfeat track: %s -> %s (%s)\n", feed.describe(), sink->uri(), format_name.c_str());
 
-  Tracker tracker(tr_options);
-  Features features;
-  TrackFrame out(tracker.capacity());
-  stream::FrameEncoder encoder(format, tracker.capacity(),
+  TrackFrame out(pipeline->capacity());
+  stream::FrameEncoder encoder(format, pipeline->capacity(),
                                stream::JsonlOptions{tr_options.mode == TrackingMode::kReferenceFrame});
   TrackDrawing drawing;
   Summary sum;
@@ -202,11 +212,9 @@ int track_command(int argc, char** argv) {
   auto last_progress = start;
   for (uint64_t index = 0; s && !frame.end_of_stream; ++index) {
     const int64_t got_us = capture::monotonic_us();
-    s = extractor.extract(frame.image, features);
     const bool before_reference = reference_frame >= 0 && index < static_cast<uint64_t>(reference_frame);
-    if (s && !before_reference) {  // frames before the reference are read, not tracked
-      if (reference_frame >= 0 && index == static_cast<uint64_t>(reference_frame)) s = tracker.set_reference(features);
-      if (s) s = tracker.update(features, &out);
+    if (!before_reference) {  // frames before the reference are read, not tracked
+      s = pipeline->track(frame.image, reference_frame >= 0 && index == static_cast<uint64_t>(reference_frame), &out);
       if (s && !draw_dir.empty()) {
         char name[64];
         std::snprintf(name, sizeof name, "/frame_%06llu.png", static_cast<unsigned long long>(index));
@@ -245,7 +253,7 @@ int track_command(int argc, char** argv) {
   feed.stop();
   if (s && !closed) s = closed;
 
-  const uint64_t ids = tracker.next_track_id();
+  const uint64_t ids = pipeline->track_ids();
   std::fprintf(stderr,
                "xfeat track: %llu frames in %.2f s (%.2f FPS), %.1f tracks/frame, mean track length %.2f frames, "
                "%llu camera frames dropped; sink %s: %llu frames sent, %llu lost by slow clients\n",

@@ -10,6 +10,12 @@ xfeat_add_test(test_track_cli SOURCES test_track_cli.cc LIBS xfeat_platform xfea
 target_compile_definitions(test_track_cli PRIVATE XFEAT_CLI_PATH="$<TARGET_FILE:xfeat>")
 add_dependencies(test_track_cli xfeat)
 
+# `xfeat track --star`: XFeat* reference-frame tracking on a few TUM frames (minutes under qemu,
+# so its own ctest entry with its own timeout).
+xfeat_add_test(test_track_cli_star SOURCES test_track_cli_star.cc LIBS xfeat_platform xfeat_stream)
+target_compile_definitions(test_track_cli_star PRIVATE XFEAT_CLI_PATH="$<TARGET_FILE:xfeat>")
+add_dependencies(test_track_cli_star xfeat)
+
 # `xfeat match` on the graffiti golden pair.
 xfeat_add_test(test_match_cli SOURCES test_match_cli.cc LIBS xfeat_platform)
 target_compile_definitions(test_match_cli PRIVATE XFEAT_CLI_PATH="$<TARGET_FILE:xfeat>")

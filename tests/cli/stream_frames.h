@@ -22,6 +22,7 @@ struct StreamFrame {
   int64_t t_capture_us = 0;
   bool has_homography = false;
   double homography[9] = {};
+  bool has_confidence = false;  // XFeat* tracking: TrackedPoint::confidence is set
   std::vector<TrackedPoint> tracks;
 };
 
@@ -31,6 +32,7 @@ inline StreamFrame to_stream_frame(const TrackFrame& f) {
   s.t_capture_us = f.t_capture_us;
   s.has_homography = f.has_homography;
   std::memcpy(s.homography, f.homography, sizeof s.homography);
+  s.has_confidence = f.has_confidence;
   s.tracks.assign(f.points.begin(), f.points.begin() + f.count);
   return s;
 }

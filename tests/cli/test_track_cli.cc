@@ -1,7 +1,8 @@
 // `xfeat track` as a user runs it, on the 20 TUM fr2_desk frames: the tracker's invariants as
 // they appear in the stream (ids, ages, prev_* chaining, no id reuse, source-pixel coordinates),
 // JSONL and binary carrying the same frames, reference-frame mode, verification, --draw,
-// --max-frames, every bad input, and a TCP sink with a reading and a stalled client.
+// --max-frames, every bad input (--star's too), and a TCP sink with a reading and a stalled
+// client. XFeat* tracking (--star) has its own binary: test_track_cli_star.cc.
 //
 // Runs of the full sequence are shared between tests (each takes seconds); everything else uses
 // --max-frames or fails before the first frame.
@@ -32,6 +33,7 @@
 #include "platform/io/image_file.h"
 #include "platform/io/npy.h"
 #include "tests/cli/stream_frames.h"
+#include "tests/cli/track_runs.h"
 #include "tests/support/emulation.h"
 #include "tests/support/run_command.h"
 #include "tests/support/shared_data.h"
@@ -42,44 +44,27 @@ namespace xfeat {
 namespace {
 
 using ::xfeat::testing::count_entries;
-using ::xfeat::testing::decode_binary_stream;
 using ::xfeat::testing::make_temp_dir;
 using ::xfeat::testing::parse_jsonl_stream;
 using ::xfeat::testing::path_exists;
 using ::xfeat::testing::run_command;
 using ::xfeat::testing::slurp;
 using ::xfeat::testing::StreamFrame;
+using ::xfeat::testing::TrackRun;
+using ::xfeat::testing::inside_source;
+using ::xfeat::testing::kCoordTolerance;
+using ::xfeat::testing::kInlierThresholdSourcePx;
+using ::xfeat::testing::kTum;
+using ::xfeat::testing::kXfeat;
+using ::xfeat::testing::max_inlier_reprojection;
+using ::xfeat::testing::run_track;
 using Clock = std::chrono::steady_clock;
 
-const std::string kXfeat = XFEAT_CLI_PATH;
-constexpr char kTum[] = "data/tum_fr2_desk";
 // The TUM sequence has 20 frames. Under emulation (a cross build's tests under qemu, where a frame
 // takes seconds; tests/support/emulation.h) the runs of the sequence stop after its first 4:
 // every check below is per frame or scales with the number of frames.
 constexpr int kTumSequenceFrames = 20;
 const int kTumFrames = testing::frames_for_run(kTumSequenceFrames, 4);
-constexpr float kTumWidth = 640, kTumHeight = 480;
-// JSONL coordinates have 3 decimals: a value and its copy agree within half of 0.001, plus the
-// float32 the parser reads them into.
-constexpr float kCoordTolerance = 0.001f;
-
-struct TrackRun {
-  testing::CommandResult result;
-  std::vector<StreamFrame> frames;
-  std::string parse_error;  // empty when the stream parsed
-};
-
-// `xfeat track --source images:DIR --out FILE --quiet EXTRA`, its stream read back.
-TrackRun run_track(const std::string& dir, const std::string& extra, bool binary = false) {
-  TrackRun run;
-  const std::string out = make_temp_dir("track") + (binary ? "/out.bin" : "/out.jsonl");
-  run.result = run_command(kXfeat + " track --source images:" + dir + " --out " + out + " --quiet " + extra);
-  const std::string bytes = slurp(out);
-  const bool ok = binary ? decode_binary_stream(bytes, &run.frames, &run.parse_error)
-                         : parse_jsonl_stream(bytes, &run.frames, &run.parse_error);
-  if (ok) run.parse_error.clear();
-  return run;
-}
 
 // The full TUM sequence in each format, run once for all the tests that read it.
 const TrackRun& tum_run(bool binary) {
@@ -90,39 +75,11 @@ const TrackRun& tum_run(bool binary) {
   return bin;
 }
 
-#define ASSERT_RUN_OK(run)                                          \
-  ASSERT_EQ((run).result.exit_code, 0) << (run).result.err;         \
-  ASSERT_TRUE((run).parse_error.empty()) << (run).parse_error
-
-bool inside_source(float x, float y) { return x >= 0 && x < kTumWidth && y >= 0 && y < kTumHeight; }
-
-// Where H (row-major, source pixels) takes (x, y).
-std::pair<double, double> map_point(const double* h, double x, double y) {
-  const double w = h[6] * x + h[7] * y + h[8];
-  return {(h[0] * x + h[1] * y + h[2]) / w, (h[3] * x + h[4] * y + h[5]) / w};
-}
-
-// Reference-frame mode's RANSAC threshold, 4 px of the 480x360 graph frame, in TUM's 640x480
-// source pixels (plus the JSONL rounding).
-constexpr double kInlierThresholdSourcePx = 4.0 * 640 / 480 + 0.01;
-
-// The largest distance from H(prev_x, prev_y) to (x, y) over the frame's inliers: H and the
-// points must be in the same (source) pixels for it to stay under the threshold.
-double max_inlier_reprojection(const StreamFrame& f) {
-  double worst = 0.0;
-  for (const TrackedPoint& p : f.tracks) {
-    if (!p.inlier) continue;
-    const auto [x, y] = map_point(f.homography, p.prev_x, p.prev_y);
-    worst = std::max(worst, std::hypot(x - p.x, y - p.y));
-  }
-  return worst;
-}
-
 TEST(TrackCli, HelpDescribesEveryOption) {
   const auto r = run_command(kXfeat + " track --help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* option : {"--source", "--out", "--format", "--draw", "--reference-frame", "--max-frames",
-                             "--top-k", "--min-cossim", "--verify", "--quiet"})
+  for (const char* option : {"--source", "--out", "--format", "--draw", "--reference-frame", "--star",
+                             "--max-frames", "--top-k", "--min-cossim", "--verify", "--quiet"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
@@ -341,6 +298,8 @@ TEST(TrackCli, BadInputIsAClearErrorBeforeAnyOutput) {
        "/nonexistent/dir/out.jsonl"},
       {"unknown format", source + " --format xml --out " + out, "'xml'", out},
       {"unknown model", source + " --verify affine --out " + out, "'affine'", out},
+      {"star without a reference frame", source + " --star --out " + out, "--reference-frame", out},
+      {"star with top-k", source + " --star --reference-frame 0 --top-k 100 --out " + out, "--top-k", out},
   };
   for (const BadInput& c : cases) {
     SCOPED_TRACE(c.what + ": xfeat track " + c.args);

@@ -1,0 +1,43 @@
+// What `xfeat track` runs on each frame it tracks: sparse XFeat (Extractor + Tracker, to the
+// previous frame or to a reference frame) or semi-dense XFeat* (DenseExtractor +
+// StarReferenceTracker, to a reference frame only). The command's loop (source, sink, drawing,
+// summary) is the same for both. Storage is reserved when a pipeline is made; track() does not
+// allocate.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "runtime/extractor.h"
+#include "runtime/image/gray_image.h"
+#include "runtime/status.h"
+#include "runtime/track/track_frame.h"
+#include "runtime/track/tracker.h"
+
+namespace xfeat::cli {
+
+class TrackPipeline {
+ public:
+  virtual ~TrackPipeline() = default;
+
+  // The frame size track() takes (the generated graphs').
+  virtual int frame_width() const = 0;
+  virtual int frame_height() const = 0;
+  // Most points one frame can report: the TrackFrame and encoder size.
+  virtual int capacity() const = 0;
+
+  // Extracts `frame` and tracks it into `out` (frame pixels). `is_reference`: reference-frame
+  // mode's reference frame, which becomes the reference first and is then tracked to itself.
+  virtual Status track(const image::GrayView& frame, bool is_reference, TrackFrame* out) = 0;
+
+  // Track ids handed out so far (the summary's mean track length).
+  virtual uint32_t track_ids() const = 0;
+};
+
+std::unique_ptr<TrackPipeline> make_sparse_track_pipeline(const ExtractorOptions& extractor,
+                                                          const TrackerOptions& tracker);
+
+// XFeat* reference-frame tracking with the real-time demo's homography settings.
+std::unique_ptr<TrackPipeline> make_star_track_pipeline();
+
+}  // namespace xfeat::cli
