@@ -7,14 +7,17 @@
 // it; an op without one runs its generic kernel on any ISA. The choice depends only on the op kind and the ISA, never on the
 // frame size, so one packed weight array serves every graph of a build (sparse and dense).
 //
-//   op               generic (OIHW)                 neon (kOutputBlocked8)           avx512 (kOutputBlocked8)
+//   op               generic                        neon                             avx512
 //   conv3x3s1p1      f32_conv3x3s1p1__generic       f32_conv3x3s1p1__neon_8x12       f32_conv3x3s1p1__avx512f_8x32
 //   conv3x3s2p1      f32_conv3x3s2p1__generic       f32_conv3x3s2p1__neon_8x12       f32_conv3x3s2p1__avx512f_8x32
 //   conv1x1          f32_conv1x1__generic           f32_conv1x1__neon_8x12           f32_conv1x1__avx512f_8x32
 //   softmax_heatmap8 f32_softmax_heatmap8__generic  f32_softmax_heatmap8__neon_rr2_p5_x4  (generic)
 //   resize_bilinear  f32_resize_bilinear__generic   f32_resize_bilinear__neon_x4     (generic)
 //   resize_bilinear_scaled  ..._scaled__generic     f32_resize_bilinear_scaled__neon_x4  (generic)
+//   linear           f32_linear__generic            f32_linear__neon_8x8             (generic)
 //   other ops        f32_<op>__generic              (generic)                        (generic)
+// Weight layouts: the generic convolutions read OIHW, the generic linear kTransposed; every
+// SIMD convolution and the NEON linear read kOutputBlocked8.
 #pragma once
 
 #include <string>
@@ -45,6 +48,9 @@ KernelChoice select_kernel(OpKind kind, Isa isa);
 // The op a backbone conv layer becomes (kConv1x1, kConv3x3s1 or kConv3x3s2), as the graph
 // builders map it; throws CodegenError for non-conv layers.
 OpKind conv_op_kind(const LayerSpec& layer);
+
+// A layout as generated code spells it: "kernels::WeightLayout::kOutputBlocked8".
+std::string weight_layout_cpp(kernels::WeightLayout layout);
 
 // #include lines the generated graph needs for the kernels select_kernel names on `isa`.
 std::string kernel_includes(Isa isa);

@@ -61,11 +61,9 @@ class BlockedConvTester : public ConvTestParams<BlockedConvTester> {
     ASSERT_TRUE(got.guards_intact()) << kernel().name << " wrote outside its output; " << params();
 
     // Error scale: the generic kernel on magnitudes, unclamped.
-    GuardedBuffer abs_in(d.in.size());
-    std::vector<float> abs_w(d.weights.size()), abs_b(d.bias.size());
-    for (size_t i = 0; i < d.in.size(); ++i) abs_in[i] = std::fabs(d.in[i]);
-    for (size_t i = 0; i < d.weights.size(); ++i) abs_w[i] = std::fabs(d.weights[i]);
-    for (size_t i = 0; i < d.bias.size(); ++i) abs_b[i] = std::fabs(d.bias[i]);
+    const GuardedBuffer abs_in = absolute_values(d.in.data(), d.in.size());
+    const GuardedBuffer abs_w = absolute_values(d.weights.data(), d.weights.size());
+    const GuardedBuffer abs_b = absolute_values(d.bias.data(), d.bias.size());
     GuardedBuffer magnitude(out_size(), kOutputGuard);
     run_generic(abs_in.data(), abs_w.data(), abs_b.data(), magnitude.data(), -INFINITY, INFINITY);
 
