@@ -87,15 +87,16 @@ int star_bench(const ImageFrame& frame0, const std::string& source, const std::s
   if (json) {
     std::printf(
         "{\"mode\": \"star\", \"frame_size\": \"%dx%d\", \"network_sizes\": [\"%dx%d\", \"%dx%d\"], \"threads\": 1, "
-        "\"kernels\": \"generic\", \"pairs\": %d, \"pair_ms_median\": %.3f, \"pair_ms_p90\": %.3f, "
+        "\"kernels\": \"%s\", \"pairs\": %d, \"pair_ms_median\": %.3f, \"pair_ms_p90\": %.3f, "
         "\"extract_ms_median\": %.3f, \"match_ms_median\": %.3f, \"points\": [%d, %d], \"coarse_matches\": %d, "
         "\"matches\": %d, \"arena_bytes\": %zu, \"peak_rss_kb\": %ld, \"image\": \"%s\", \"partner\": \"%s\"}\n",
-        lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h, pairs, median(pair_ms), p90(pair_ms),
+        lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h, lo.isa, pairs, median(pair_ms), p90(pair_ms),
         median(extract_ms), median(match_ms), points0.count, points1.count, matcher.coarse_matches(), matches.count,
         extractor.arena_bytes(), usage.ru_maxrss, source.c_str(), partner_name.c_str());
   } else {
-    std::printf("xfeat bench --star: %s + %s, %dx%d frames (networks %dx%d and %dx%d), 1 thread, generic kernels\n",
-                source.c_str(), partner_name.c_str(), lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h);
+    std::printf("xfeat bench --star: %s + %s, %dx%d frames (networks %dx%d and %dx%d), 1 thread, %s kernels\n",
+                source.c_str(), partner_name.c_str(), lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h,
+                lo.isa);
     std::printf("  pair: median %.2f ms, p90 %.2f ms over %d pairs (%.2f pairs/s)\n", median(pair_ms), p90(pair_ms),
                 pairs, 1000.0 / median(pair_ms));
     std::printf("  dense extraction per frame: median %.2f ms; match (MNN + refinement): median %.2f ms\n",
