@@ -10,9 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_frames.h"
+#include "bench/star_bench.h"
 #include "cli/command_line.h"
 #include "cli/commands.h"
-#include "bench/star_bench.h"
 #include "cli/image_frame.h"
 #include "runtime/extractor.h"
 #include "runtime/threads/thread_pool.h"
@@ -74,12 +75,6 @@ image::GrayImage synthetic_frame(int w, int h) {
   return img;
 }
 
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5));
-  return v[i];
-}
-
 std::string shared_dir() {
   const char* shared = std::getenv("XFEAT_SHARED");
   return shared && *shared ? shared : "../shared";
@@ -103,17 +98,6 @@ std::vector<std::string> png_files(const std::string& dir) {
   }
   std::sort(files.begin(), files.end());
   return files;
-}
-
-// `src` moved by (dx, dy) pixels, edges replicated: a camera panning over the bench frame.
-image::GrayImage shifted_frame(const image::GrayImage& src, int dx, int dy) {
-  image::GrayImage out = src;
-  for (int y = 0; y < src.height; ++y)
-    for (int x = 0; x < src.width; ++x) {
-      const int sx = std::clamp(x - dx, 0, src.width - 1), sy = std::clamp(y - dy, 0, src.height - 1);
-      out.pixels[static_cast<size_t>(y) * src.width + x] = src.pixels[static_cast<size_t>(sy) * src.width + sx];
-    }
-  return out;
 }
 
 // Per-op times of one run of the graph, from the generated code's after_op hook: the time

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "bench/bench_frames.h"
 #include "cli/commands.h"
 #include "runtime/star/dense_extractor.h"
 #include "runtime/star/star_matcher.h"
@@ -17,26 +18,6 @@ namespace {
 
 // The synthetic partner: frame0 moved by this many pixels, edges replicated.
 constexpr int kShiftX = 5, kShiftY = 3;
-
-image::GrayImage shifted(const image::GrayImage& src, int dx, int dy) {
-  image::GrayImage out = src;
-  for (int y = 0; y < src.height; ++y)
-    for (int x = 0; x < src.width; ++x) {
-      const int sx = std::clamp(x - dx, 0, src.width - 1), sy = std::clamp(y - dy, 0, src.height - 1);
-      out.pixels[static_cast<size_t>(y) * src.width + x] = src.pixels[static_cast<size_t>(sy) * src.width + sx];
-    }
-  return out;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double p90(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(0.9 * (v.size() - 1) + 0.5))];
-}
 
 double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -55,7 +36,7 @@ int star_bench(const ImageFrame& frame0, const std::string& source, const std::s
   image::GrayImage partner;
   std::string partner_name = partner_path;
   if (partner_path.empty()) {
-    partner = shifted(frame0.frame, kShiftX, kShiftY);
+    partner = shifted_frame(frame0.frame, kShiftX, kShiftY);
     partner_name = "shifted copy";
   } else {
     ImageFrame loaded;
@@ -90,17 +71,17 @@ int star_bench(const ImageFrame& frame0, const std::string& source, const std::s
         "\"kernels\": \"%s\", \"pairs\": %d, \"pair_ms_median\": %.3f, \"pair_ms_p90\": %.3f, "
         "\"extract_ms_median\": %.3f, \"match_ms_median\": %.3f, \"points\": [%d, %d], \"coarse_matches\": %d, "
         "\"matches\": %d, \"arena_bytes\": %zu, \"peak_rss_kb\": %ld, \"image\": \"%s\", \"partner\": \"%s\"}\n",
-        lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h, lo.isa, pairs, median(pair_ms), p90(pair_ms),
-        median(extract_ms), median(match_ms), points0.count, points1.count, matcher.coarse_matches(), matches.count,
+        lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h, lo.isa, pairs, percentile(pair_ms, 0.5), percentile(pair_ms, 0.9),
+        percentile(extract_ms, 0.5), percentile(match_ms, 0.5), points0.count, points1.count, matcher.coarse_matches(), matches.count,
         extractor.arena_bytes(), usage.ru_maxrss, source.c_str(), partner_name.c_str());
   } else {
     std::printf("xfeat bench --star: %s + %s, %dx%d frames (networks %dx%d and %dx%d), 1 thread, %s kernels\n",
                 source.c_str(), partner_name.c_str(), lo.frame_w, lo.frame_h, lo.net_w, lo.net_h, hi.net_w, hi.net_h,
                 lo.isa);
-    std::printf("  pair: median %.2f ms, p90 %.2f ms over %d pairs (%.2f pairs/s)\n", median(pair_ms), p90(pair_ms),
-                pairs, 1000.0 / median(pair_ms));
+    std::printf("  pair: median %.2f ms, p90 %.2f ms over %d pairs (%.2f pairs/s)\n", percentile(pair_ms, 0.5), percentile(pair_ms, 0.9),
+                pairs, 1000.0 / percentile(pair_ms, 0.5));
     std::printf("  dense extraction per frame: median %.2f ms; match (MNN + refinement): median %.2f ms\n",
-                median(extract_ms), median(match_ms));
+                percentile(extract_ms, 0.5), percentile(match_ms, 0.5));
     std::printf("  %d + %d points, %d mutual, %d refined matches; arena %zu bytes, peak RSS %ld kB\n", points0.count,
                 points1.count, matcher.coarse_matches(), matches.count, extractor.arena_bytes(), usage.ru_maxrss);
   }
