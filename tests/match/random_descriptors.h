@@ -26,4 +26,14 @@ inline std::vector<float> random_unit_descriptors(int n, unsigned seed) {
   return d;
 }
 
+// `n` descriptors transposed for the similarity tile: 64 rows of `stride` floats, descriptor c in
+// column c, `fill` past column n (so a read or write outside the tile shows).
+inline std::vector<float> transposed_descriptors(const std::vector<float>& d, int n, int stride, float fill) {
+  std::vector<float> t(static_cast<size_t>(kDescriptorDim) * stride, fill);
+  for (int c = 0; c < n; ++c)
+    for (int k = 0; k < kDescriptorDim; ++k)
+      t[static_cast<size_t>(k) * stride + c] = d[static_cast<size_t>(c) * kDescriptorDim + k];
+  return t;
+}
+
 }  // namespace xfeat::testing

@@ -39,9 +39,7 @@ TEST(F32SimilarityTileSimd, MatchesGeneric) {
       const int b_t_stride = cols + 5, sim_stride = cols + 3;
       const std::vector<float> a = testing::random_unit_descriptors(rows, 1000 + rows);
       const std::vector<float> b = testing::random_unit_descriptors(cols, 2000 + cols);
-      std::vector<float> b_t(static_cast<size_t>(kDescriptorDim) * b_t_stride, kGuard);
-      for (int c = 0; c < cols; ++c)
-        for (int k = 0; k < kDescriptorDim; ++k) b_t[k * b_t_stride + c] = b[c * kDescriptorDim + k];
+      const std::vector<float> b_t = testing::transposed_descriptors(b, cols, b_t_stride, kGuard);
       std::vector<float> expected(static_cast<size_t>(rows) * sim_stride, kGuard);
       std::vector<float> got(expected.size(), kGuard);
 
