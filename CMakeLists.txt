@@ -24,6 +24,9 @@ if(XFEAT_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# The public API: include/xfeat/*.h, included as "xfeat/NAME.h".
+include_directories(${PROJECT_SOURCE_DIR}/include)
+
 include(cmake/SharedData.cmake)   # XFEAT_SHARED: where ../shared (weights, goldens, data) lives
 include(cmake/KernelIsa.cmake)    # XFEAT_ISA: the kernels the generated graphs call
 

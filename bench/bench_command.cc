@@ -15,9 +15,9 @@
 #include "cli/command_line.h"
 #include "cli/commands.h"
 #include "cli/image_frame.h"
-#include "runtime/extractor.h"
+#include "xfeat/extractor.h"
 #include "runtime/threads/thread_pool.h"
-#include "runtime/track/tracker.h"
+#include "xfeat/tracker.h"
 #include "xfeat_model.h"
 
 namespace xfeat::cli {

@@ -1,7 +1,7 @@
 // The subcommands of `xfeat`; each takes the arguments after its name and returns the exit code.
 #pragma once
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::cli {
 

@@ -11,7 +11,7 @@
 #include "cli/commands.h"
 #include "cli/image_frame.h"
 #include "platform/io/npy.h"
-#include "runtime/extractor.h"
+#include "xfeat/extractor.h"
 #include "xfeat_model.h"
 
 namespace xfeat::cli {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "runtime/image/gray_image.h"
-#include "runtime/status.h"
+#include "xfeat/gray_image.h"
+#include "xfeat/status.h"
 
 namespace xfeat::cli {
 

@@ -6,8 +6,8 @@
 #include "cli/commands.h"
 #include "cli/image_frame.h"
 #include "cli/star_match.h"
-#include "runtime/extractor.h"
-#include "runtime/match/mnn_matcher.h"
+#include "xfeat/extractor.h"
+#include "xfeat/mnn_matcher.h"
 #include "xfeat_model.h"
 
 namespace xfeat::cli {

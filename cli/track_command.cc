@@ -15,12 +15,12 @@
 #include "platform/capture/capture_thread.h"
 #include "platform/capture/frame_source_uri.h"
 #include "platform/capture/monotonic_clock.h"
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 #include "platform/capture/v4l2_device_list.h"
 #include "platform/stream/frame_encoder.h"
-#include "platform/stream/open_sink.h"
-#include "runtime/extractor.h"
-#include "runtime/track/tracker.h"
+#include "xfeat/open_sink.h"
+#include "xfeat/extractor.h"
+#include "xfeat/tracker.h"
 
 namespace xfeat::cli {
 namespace {

@@ -7,9 +7,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "runtime/image/gray_image.h"
-#include "runtime/status.h"
-#include "runtime/track/track_frame.h"
+#include "xfeat/gray_image.h"
+#include "xfeat/status.h"
+#include "xfeat/track_frame.h"
 
 namespace xfeat::cli {
 

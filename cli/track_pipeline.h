@@ -8,11 +8,11 @@
 #include <cstdint>
 #include <memory>
 
-#include "runtime/extractor.h"
-#include "runtime/image/gray_image.h"
-#include "runtime/status.h"
-#include "runtime/track/track_frame.h"
-#include "runtime/track/tracker.h"
+#include "xfeat/extractor.h"
+#include "xfeat/gray_image.h"
+#include "xfeat/status.h"
+#include "xfeat/track_frame.h"
+#include "xfeat/tracker.h"
 
 namespace xfeat::cli {
 

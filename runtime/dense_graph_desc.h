@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "runtime/graph_desc.h"
+#include "xfeat/graph_desc.h"
 #include "runtime/kernels/weight_layout.h"
 
 namespace xfeat {

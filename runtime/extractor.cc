@@ -1,4 +1,4 @@
-#include "runtime/extractor.h"
+#include "xfeat/extractor.h"
 
 #include <new>
 

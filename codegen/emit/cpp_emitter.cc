@@ -227,7 +227,7 @@ std::string emit_model_header(const std::vector<PlannedGraph>& graphs, const std
                               const std::string& extra_declarations) {
   std::ostringstream s;
   s << header_comment("The generated XFeat graphs of this build.", source);
-  s << "#pragma once\n\n#include \"runtime/dense_graph_desc.h\"\n#include \"runtime/graph_desc.h\"\n\n"
+  s << "#pragma once\n\n#include \"runtime/dense_graph_desc.h\"\n#include \"xfeat/graph_desc.h\"\n\n"
     << "namespace xfeat::model {\n\n"
     << "extern const float kWeights[];\n"
     << "inline constexpr char kWeightsSource[] = \"";

@@ -23,8 +23,8 @@
 #include <thread>
 #include <vector>
 
-#include "platform/capture/frame_source.h"
-#include "runtime/status.h"
+#include "xfeat/frame_source.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

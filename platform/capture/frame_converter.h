@@ -9,10 +9,10 @@
 #include <optional>
 #include <vector>
 
-#include "platform/capture/frame_fit.h"
+#include "xfeat/frame_fit.h"
 #include "platform/capture/pixel_format.h"
 #include "runtime/image/resize_area.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

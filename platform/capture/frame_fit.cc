@@ -1,4 +1,4 @@
-#include "platform/capture/frame_fit.h"
+#include "xfeat/frame_fit.h"
 
 #include <cstdint>
 #include <cstring>

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "platform/capture/pixel_format.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

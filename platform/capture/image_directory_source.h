@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "platform/capture/frame_converter.h"
-#include "platform/capture/frame_fit.h"
-#include "platform/capture/frame_source.h"
+#include "xfeat/frame_fit.h"
+#include "xfeat/frame_source.h"
 
 namespace xfeat::capture {
 

@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
-#include "platform/capture/frame_fit.h"
-#include "platform/capture/frame_source.h"
-#include "runtime/status.h"
+#include "xfeat/frame_fit.h"
+#include "xfeat/frame_source.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "platform/capture/pixel_format.h"
-#include "runtime/image/gray_image.h"
+#include "xfeat/gray_image.h"
 
 namespace xfeat::capture {
 

@@ -1,4 +1,4 @@
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 
 #include "platform/capture/frame_source_uri.h"
 #include "platform/capture/image_directory_source.h"

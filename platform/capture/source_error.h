@@ -5,7 +5,7 @@
 #include <cstdarg>
 #include <cstdio>
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

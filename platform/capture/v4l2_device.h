@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

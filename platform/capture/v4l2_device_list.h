@@ -7,7 +7,7 @@
 
 #include "platform/capture/v4l2_device.h"
 #include "platform/capture/v4l2_query.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "platform/capture/v4l2_device.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "platform/capture/frame_converter.h"
-#include "platform/capture/frame_fit.h"
-#include "platform/capture/frame_source.h"
+#include "xfeat/frame_fit.h"
+#include "xfeat/frame_source.h"
 #include "platform/capture/pixel_format.h"
 #include "platform/capture/v4l2_device.h"
 

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "runtime/image/gray_image.h"
+#include "xfeat/gray_image.h"
 
 namespace xfeat::io {
 

@@ -19,8 +19,8 @@
 #include <cstdint>
 #include <string>
 
-#include "runtime/image/gray_image.h"
-#include "runtime/status.h"
+#include "xfeat/gray_image.h"
+#include "xfeat/status.h"
 
 namespace xfeat::io {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::io {
 

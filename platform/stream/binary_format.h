@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "runtime/status.h"
-#include "runtime/track/track_frame.h"
+#include "xfeat/status.h"
+#include "xfeat/track_frame.h"
 
 namespace xfeat::stream {
 

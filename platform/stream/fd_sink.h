@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "platform/stream/match_sink.h"
+#include "xfeat/match_sink.h"
 
 namespace xfeat::stream {
 

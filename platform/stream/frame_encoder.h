@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "platform/stream/jsonl_format.h"
-#include "runtime/status.h"
-#include "runtime/track/track_frame.h"
+#include "xfeat/status.h"
+#include "xfeat/track_frame.h"
 
 namespace xfeat::stream {
 

@@ -1,4 +1,4 @@
-#include "platform/stream/open_sink.h"
+#include "xfeat/open_sink.h"
 
 #include "platform/stream/fd_sink.h"
 #include "platform/stream/sink_uri.h"

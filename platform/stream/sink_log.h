@@ -2,7 +2,7 @@
 // callback, or to stderr when there is none.
 #pragma once
 
-#include "platform/stream/sink_options.h"
+#include "xfeat/sink_options.h"
 
 namespace xfeat::stream {
 

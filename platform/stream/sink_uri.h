@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::stream {
 

@@ -16,8 +16,8 @@
 #include <string>
 
 #include "platform/stream/byte_ring.h"
-#include "platform/stream/match_sink.h"
-#include "platform/stream/sink_options.h"
+#include "xfeat/match_sink.h"
+#include "xfeat/sink_options.h"
 
 namespace xfeat::stream {
 

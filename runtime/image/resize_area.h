@@ -22,8 +22,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "runtime/image/gray_image.h"
-#include "runtime/status.h"
+#include "xfeat/gray_image.h"
+#include "xfeat/status.h"
 
 namespace xfeat::image {
 

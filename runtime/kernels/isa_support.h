@@ -3,7 +3,7 @@
 // CPU cannot run with an error instead of dying on an illegal instruction.
 #pragma once
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::kernels {
 

@@ -10,7 +10,7 @@
 #include <cassert>
 #include <cstddef>
 
-#include "runtime/features.h"
+#include "xfeat/features.h"
 
 namespace xfeat {
 namespace {

@@ -1,4 +1,4 @@
-#include "runtime/match/mnn_matcher.h"
+#include "xfeat/mnn_matcher.h"
 
 #include <algorithm>
 #include <cstddef>

@@ -15,7 +15,7 @@
 #include <cstddef>
 #include <memory>
 
-#include "runtime/features.h"  // kDescriptorDim
+#include "xfeat/features.h"  // kDescriptorDim
 
 namespace xfeat {
 

@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "runtime/dense_graph_desc.h"
-#include "runtime/image/gray_image.h"
+#include "xfeat/gray_image.h"
 #include "runtime/star/dense_features.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 #include "runtime/threads/thread_pool.h"
 
 namespace xfeat {

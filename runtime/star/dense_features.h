@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "runtime/features.h"
+#include "xfeat/features.h"
 
 namespace xfeat {
 

@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "runtime/dense_graph_desc.h"
-#include "runtime/match/matches.h"
-#include "runtime/match/mnn_matcher.h"
+#include "xfeat/matches.h"
+#include "xfeat/mnn_matcher.h"
 #include "runtime/star/dense_features.h"
 #include "runtime/star/star_matches.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 #include "runtime/threads/thread_pool.h"
 
 namespace xfeat {

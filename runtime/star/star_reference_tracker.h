@@ -25,10 +25,10 @@
 #include "runtime/star/dense_features.h"
 #include "runtime/star/star_matcher.h"
 #include "runtime/star/star_matches.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 #include "runtime/threads/thread_pool.h"
-#include "runtime/track/track_frame.h"
-#include "runtime/track/tracker.h"
+#include "xfeat/track_frame.h"
+#include "xfeat/tracker.h"
 
 namespace xfeat {
 

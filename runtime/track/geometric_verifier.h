@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat {
 

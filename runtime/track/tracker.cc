@@ -1,4 +1,4 @@
-#include "runtime/track/tracker.h"
+#include "xfeat/tracker.h"
 
 #include <algorithm>
 #include <cstddef>

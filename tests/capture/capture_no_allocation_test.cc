@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "platform/capture/capture_thread.h"
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 #include "platform/capture/v4l2_source.h"
 #include "tests/capture/fake_v4l2_device.h"
 #include "tests/capture/temp_dir.h"

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "platform/capture/frame_source_uri.h"
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 
 namespace xfeat::capture {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "platform/capture/image_directory_source.h"
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 #include "platform/io/image_file.h"
 #include "runtime/image/resize_area.h"
 #include "tests/capture/temp_dir.h"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "platform/capture/libcamera_source.h"
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 
 namespace xfeat::capture {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "platform/capture/frame_converter.h"
-#include "platform/capture/frame_fit.h"
+#include "xfeat/frame_fit.h"
 #include "platform/capture/luma_extract.h"
 #include "platform/capture/pixel_format.h"
 #include "tests/capture/test_frames.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 #include "platform/capture/pixel_format.h"
 #include "runtime/image/resize_area.h"
 #include "tests/capture/temp_dir.h"

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "platform/capture/frame_source.h"
+#include "xfeat/frame_source.h"
 
 namespace xfeat::capture::testing {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 #include "platform/capture/v4l2_format_choice.h"
 #include "platform/capture/v4l2_source.h"
 #include "tests/capture/fake_v4l2_device.h"

@@ -10,7 +10,7 @@
 
 #include "platform/stream/binary_decoder.h"
 #include "platform/stream/jsonl_parser.h"
-#include "runtime/track/track_frame.h"
+#include "xfeat/track_frame.h"
 
 namespace xfeat::testing {
 

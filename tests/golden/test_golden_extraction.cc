@@ -11,7 +11,7 @@
 
 #include "platform/io/image_file.h"
 #include "platform/io/npy.h"
-#include "runtime/extractor.h"
+#include "xfeat/extractor.h"
 #include "tests/support/shared_data.h"
 #include "xfeat_model.h"
 

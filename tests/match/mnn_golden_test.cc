@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "platform/io/npy.h"
-#include "runtime/match/mnn_matcher.h"
+#include "xfeat/mnn_matcher.h"
 #include "tests/support/shared_data.h"
 
 namespace xfeat {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "runtime/match/mnn_matcher.h"
+#include "xfeat/mnn_matcher.h"
 #include "tests/match/random_descriptors.h"
 
 namespace xfeat {

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "runtime/match/mnn_matcher.h"
+#include "xfeat/mnn_matcher.h"
 #include "tests/match/random_descriptors.h"
 #include "tests/support/allocation_counter.h"
 

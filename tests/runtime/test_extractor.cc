@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/extractor.h"
+#include "xfeat/extractor.h"
 #include "xfeat_model.h"
 
 namespace xfeat {

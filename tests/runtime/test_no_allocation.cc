@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "runtime/extractor.h"
+#include "xfeat/extractor.h"
 #include "tests/support/allocation_counter.h"
 #include "tests/support/emulation.h"
 #include "xfeat_model.h"

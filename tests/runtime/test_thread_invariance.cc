@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "platform/io/image_file.h"
-#include "runtime/extractor.h"
+#include "xfeat/extractor.h"
 #include "tests/support/shared_data.h"
 #include "xfeat_model.h"
 

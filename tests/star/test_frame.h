@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "runtime/image/gray_image.h"
+#include "xfeat/gray_image.h"
 
 namespace xfeat::testing {
 

@@ -15,7 +15,7 @@
 #include "platform/stream/binary_decoder.h"
 #include "platform/stream/frame_encoder.h"
 #include "platform/stream/jsonl_parser.h"
-#include "platform/stream/open_sink.h"
+#include "xfeat/open_sink.h"
 #include "tests/stream/random_frames.h"
 
 namespace xfeat::stream {

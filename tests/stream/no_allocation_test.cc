@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "platform/stream/frame_encoder.h"
-#include "platform/stream/open_sink.h"
+#include "xfeat/open_sink.h"
 #include "platform/stream/tcp_sink.h"
 #include "tests/stream/random_frames.h"
 #include "tests/support/allocation_counter.h"

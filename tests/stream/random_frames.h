@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <random>
 
-#include "runtime/track/track_frame.h"
+#include "xfeat/track_frame.h"
 
 namespace xfeat::stream::testing {
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "platform/stream/open_sink.h"
+#include "xfeat/open_sink.h"
 #include "platform/stream/sink_uri.h"
 
 namespace xfeat::stream {

@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-#include "runtime/features.h"
+#include "xfeat/features.h"
 
 namespace xfeat::testing {
 

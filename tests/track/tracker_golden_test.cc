@@ -16,7 +16,7 @@
 
 #include "platform/io/npy.h"
 #include "runtime/track/fundamental_solvers.h"
-#include "runtime/track/tracker.h"
+#include "xfeat/tracker.h"
 #include "tests/support/shared_data.h"
 #include "tests/track/synthetic_sequence.h"
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "runtime/track/tracker.h"
+#include "xfeat/tracker.h"
 #include "tests/support/allocation_counter.h"
 #include "tests/track/synthetic_sequence.h"
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/track/tracker.h"
+#include "xfeat/tracker.h"
 #include "tests/track/synthetic_sequence.h"
 
 namespace xfeat {

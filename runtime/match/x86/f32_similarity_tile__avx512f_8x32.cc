@@ -18,7 +18,7 @@
 #include <cassert>
 #include <cstddef>
 
-#include "runtime/features.h"
+#include "xfeat/features.h"
 
 namespace xfeat {
 namespace {

@@ -2,11 +2,11 @@
 // that matching per frame never allocates.
 #pragma once
 
-#include <cstddef>  // before runtime/features.h, which uses size_t without it
+#include <cstddef>  // before include/xfeat/features.h, which uses size_t without it
 #include <cstdint>
 #include <vector>
 
-#include "runtime/features.h"
+#include "xfeat/features.h"
 
 namespace xfeat {
 

@@ -1,7 +1,7 @@
 // How a captured frame of one size becomes a frame of the graph's size (fixed at build time).
 #pragma once
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "platform/stream/match_sink.h"
-#include "platform/stream/sink_options.h"
+#include "xfeat/match_sink.h"
+#include "xfeat/sink_options.h"
 
 namespace xfeat::stream {
 

@@ -28,17 +28,17 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cstddef>  // before runtime/features.h, which uses size_t without it
+#include <cstddef>  // before include/xfeat/features.h, which uses size_t without it
 #include <cstdint>
 #include <limits>
 #include <vector>
 
-#include "runtime/features.h"
-#include "runtime/match/matches.h"
-#include "runtime/match/mnn_matcher.h"
-#include "runtime/status.h"
+#include "xfeat/features.h"
+#include "xfeat/matches.h"
+#include "xfeat/mnn_matcher.h"
+#include "xfeat/status.h"
 #include "runtime/track/geometric_verifier.h"
-#include "runtime/track/track_frame.h"
+#include "xfeat/track_frame.h"
 
 namespace xfeat {
 

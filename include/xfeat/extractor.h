@@ -9,11 +9,11 @@
 #include <cstdint>
 #include <memory>
 
-#include "runtime/features.h"
-#include "runtime/graph_desc.h"
-#include "runtime/image/gray_image.h"
+#include "xfeat/features.h"
+#include "xfeat/graph_desc.h"
+#include "xfeat/gray_image.h"
 #include "runtime/postprocess/sparse_keypoints.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 #include "runtime/threads/thread_pool.h"
 
 namespace xfeat {

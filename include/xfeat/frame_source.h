@@ -15,9 +15,9 @@
 
 #include <cstdint>
 
-#include "platform/capture/frame_fit.h"
-#include "runtime/image/gray_image.h"
-#include "runtime/status.h"
+#include "xfeat/frame_fit.h"
+#include "xfeat/gray_image.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "platform/capture/frame_fit.h"
-#include "platform/capture/frame_source.h"
+#include "xfeat/frame_fit.h"
+#include "xfeat/frame_source.h"
 #include "platform/capture/v4l2_device.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::capture {
 

@@ -13,13 +13,13 @@
 //   Status s = matcher.match(features0, features1, &matches);  // or min_cossim = 0.82f
 #pragma once
 
-#include <cstddef>  // before runtime/features.h, which uses size_t without it
+#include <cstddef>  // before include/xfeat/features.h, which uses size_t without it
 #include <cstdint>
 #include <vector>
 
-#include "runtime/features.h"
-#include "runtime/match/matches.h"
-#include "runtime/status.h"
+#include "xfeat/features.h"
+#include "xfeat/matches.h"
+#include "xfeat/status.h"
 
 namespace xfeat {
 
