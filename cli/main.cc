@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "cli/commands.h"
+#include "xfeat/features.h"
 #include "xfeat_model.h"
 
 namespace {
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     const xfeat::GraphDesc& g = xfeat::model::default_graph();
     std::printf("xfeat-edge 0.1.0: graph %s (network %dx%d, %s kernels), arena %zu bytes, top-k capacity %d\n"
                 "weights: %s\n",
-                g.name, g.net_w, g.net_h, g.isa, g.arena_bytes, XFEAT_TOP_K, g.weights_source);
+                g.name, g.net_w, g.net_h, g.isa, g.arena_bytes, xfeat::kDefaultTopK, g.weights_source);
     return 0;
   }
   std::fprintf(stderr, "xfeat: unknown command '%s'\n\n%s", command, kHelp);

@@ -6,7 +6,7 @@ add_library(xfeat_platform STATIC
   io/image_file.cc
   io/png_gamma.cc
   io/pnm_decode.cc)
-target_include_directories(xfeat_platform PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(xfeat_platform PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(xfeat_platform PUBLIC xfeat_image)
 
 # PNG/JPEG decoding and PNG writing: stb_image(+_write), which Debian ships compiled as libstb

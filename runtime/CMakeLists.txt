@@ -8,6 +8,5 @@ add_subdirectory(track)
 add_subdirectory(star)   # semi-dense XFeat*: xfeat_star
 
 add_library(xfeat_runtime STATIC extractor.cc)
-target_include_directories(xfeat_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(xfeat_runtime PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(xfeat_runtime PUBLIC xfeat_kernels xfeat_threads xfeat_postprocess xfeat_image xfeat_match xfeat_track)
-target_compile_definitions(xfeat_runtime PUBLIC XFEAT_TOP_K=${XFEAT_TOP_K})

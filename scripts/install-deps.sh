@@ -18,6 +18,8 @@ packages=(
   libeigen3-dev                     # geometry (matching and tracking)
   libcamera-dev                     # libcamera frame source (Raspberry Pi camera modules)
   python3 python3-numpy             # test fixtures and the evaluation scripts
+  python3-dev python3-pybind11      # the xfeat_edge Python module (python/)
+  dpkg-dev file                     # cpack's .deb (dpkg-shlibdeps) and scripts/test-install.sh
 )
 reference=(python3-torch python3-opencv)
 cross_aarch64=(

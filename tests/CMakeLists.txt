@@ -53,8 +53,10 @@ function(xfeat_add_test name)
 endfunction()
 
 # codegen, planner and the fuzzers test the host generator, which cross builds do not build.
-set(_host_only codegen planner fuzz)
-foreach(area codegen planner kernels postprocess image runtime match star track stream capture platform golden cli fuzz)
+# python: the module is a host build's (python/CMakeLists.txt). public_headers: the installed API.
+set(_host_only codegen planner fuzz python)
+foreach(area codegen planner kernels postprocess image runtime match star track stream capture platform golden cli fuzz
+    python public_headers)
   if(CMAKE_CROSSCOMPILING AND area IN_LIST _host_only)
     continue()
   endif()

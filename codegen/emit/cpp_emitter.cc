@@ -234,8 +234,14 @@ std::string emit_model_header(const std::vector<PlannedGraph>& graphs, const std
   for (char c : source) s << (c == '"' || c == '\\' ? "\\" : "") << c;
   s << "\";\n\n";
   for (const auto& p : graphs) s << "const GraphDesc& graph_" << graph_symbol(p.graph) << "();\n";
+  // Compile-time sizes, so a caller can own the arena (Extractor(graph, arena, bytes)).
+  s << "\n// The arena each graph runs in (its arena_bytes), and the alignment of the arena's base.\n"
+    << "inline constexpr size_t kArenaAlignment = " << kArenaAlignment << ";\n";
+  for (const auto& p : graphs)
+    s << "inline constexpr size_t kArenaBytes_" << graph_symbol(p.graph) << " = " << p.arena_bytes << ";\n";
   s << "\n// The graph for XFEAT_FRAME_SIZE, the first size given to the generator.\n"
     << "inline const GraphDesc& default_graph() { return graph_" << graph_symbol(graphs.front().graph) << "(); }\n"
+    << "inline constexpr size_t kDefaultArenaBytes = kArenaBytes_" << graph_symbol(graphs.front().graph) << ";\n"
     << extra_declarations << "\n}  // namespace xfeat::model\n";
   return s.str();
 }

@@ -2,24 +2,35 @@
 // reserved when it is built; extract() then runs without touching the heap.
 //
 //   xfeat::Extractor extractor(xfeat::model::default_graph());
+//   if (!extractor.initialization_status()) fail(extractor.initialization_status().message());
 //   xfeat::Features features;                       // capacity kDefaultTopK
 //   xfeat::Status s = extractor.extract(frame, features);   // frame: GrayView of 480x360
+//
+// As a guest in a program that owns its memory (TensorFlow Lite Micro's way), the arena can be
+// the caller's: at least graph.arena_bytes (xfeat_model.h: model::kDefaultArenaBytes), aligned
+// to graph.arena_alignment (model::kArenaAlignment), and outliving the extractor:
+//
+//   alignas(xfeat::model::kArenaAlignment) static uint8_t arena[xfeat::model::kDefaultArenaBytes];
+//   xfeat::Extractor extractor(xfeat::model::default_graph(), arena, sizeof arena);
+//
+// Construction never throws: what went wrong (an arena too small or misaligned, a graph for
+// kernels this CPU lacks, no memory) is initialization_status(), and every extract() returns it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
 #include "xfeat/features.h"
 #include "xfeat/graph_desc.h"
 #include "xfeat/gray_image.h"
-#include "runtime/postprocess/sparse_keypoints.h"
 #include "xfeat/status.h"
-#include "runtime/threads/thread_pool.h"
 
 namespace xfeat {
 
 struct ExtractorOptions {
-  int top_k = kDefaultTopK;              // keypoints kept per frame, at most the capacity
+  int top_k = kDefaultTopK;              // keypoints kept per frame, at most `capacity`
+  int capacity = kDefaultTopK;           // keypoint storage reserved at construction
   float detection_threshold = 0.05f;     // heatmap probability a keypoint must exceed
   // Threads each layer is split over (the calling thread included), created with the extractor;
   // 0: all cores (std::thread::hardware_concurrency). Results do not depend on it.
@@ -28,10 +39,16 @@ struct ExtractorOptions {
 
 class Extractor {
  public:
+  // Allocates the arena itself.
   explicit Extractor(const GraphDesc& graph, ExtractorOptions options = {});
+  // Runs in the caller's `arena` of `arena_bytes` (see above); allocates no arena.
+  Extractor(const GraphDesc& graph, void* arena, size_t arena_bytes, ExtractorOptions options = {});
   ~Extractor();
   Extractor(const Extractor&) = delete;
   Extractor& operator=(const Extractor&) = delete;
+
+  // Ok, or why this extractor cannot run (then extract() returns the same error).
+  const Status& initialization_status() const { return init_status_; }
 
   // Frame of exactly the graph's size (frame_width() x frame_height()); other sizes are an error
   // (resize with image::resize_area_u8 first).
@@ -44,8 +61,9 @@ class Extractor {
   const GraphDesc& graph() const { return graph_; }
   const ExtractorOptions& options() const { return options_; }
   size_t arena_bytes() const { return graph_.arena_bytes; }
-  size_t scratch_bytes() const { return selector_.scratch_bytes(); }
-  int threads() const { return pool_.threads(); }
+  bool owns_arena() const { return owned_arena_ != nullptr; }
+  size_t scratch_bytes() const;  // keypoint selection's scratch
+  int threads() const;
 
   // Profiling: per-op callbacks for every following extract() (nullptr: off, the default). The
   // hooks must outlive their use; graph().ops describes the ops they are called for.
@@ -53,20 +71,23 @@ class Extractor {
 
   // Dense outputs of the last extract(), valid until the next one: views into the arena.
   const float* dense(const ArenaTensor& tensor) const {
-    return reinterpret_cast<const float*>(arena_.get() + tensor.offset);
+    return reinterpret_cast<const float*>(arena_ + tensor.offset);
   }
 
  private:
   struct AlignedFree {
     void operator()(uint8_t* p) const;
   };
+  struct Parts;  // keypoint selection and thread pool (private headers)
+
+  void init(ExtractorOptions options);
 
   const GraphDesc& graph_;
   ExtractorOptions options_;
-  std::unique_ptr<uint8_t[], AlignedFree> arena_;
-  SparseKeypointSelector selector_;
-  ThreadPool pool_;
-  Status isa_status_;  // the graph's kernels run on this CPU, or why not
+  std::unique_ptr<uint8_t[], AlignedFree> owned_arena_;
+  uint8_t* arena_ = nullptr;  // owned_arena_ or the caller's
+  std::unique_ptr<Parts> parts_;
+  Status init_status_;
   const RunHooks* hooks_ = nullptr;
 };
 

@@ -9,10 +9,8 @@ namespace xfeat {
 
 constexpr int kDescriptorDim = 64;
 
-#ifndef XFEAT_TOP_K
-#define XFEAT_TOP_K 4096
-#endif
-constexpr int kDefaultTopK = XFEAT_TOP_K;  // keypoint capacity fixed at build time
+// Keypoint capacity when none is given (ExtractorOptions::capacity, Features, Matches, Tracker).
+constexpr int kDefaultTopK = 4096;
 
 struct Features {
   explicit Features(int capacity = kDefaultTopK)

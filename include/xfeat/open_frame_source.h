@@ -7,10 +7,11 @@
 
 #include "xfeat/frame_fit.h"
 #include "xfeat/frame_source.h"
-#include "platform/capture/v4l2_device.h"
 #include "xfeat/status.h"
 
 namespace xfeat::capture {
+
+class V4l2Device;  // platform/capture/v4l2_device.h: the kernel interface, which tests replace
 
 struct SourceOptions {
   FitMode fit = FitMode::kResize;  // how frames of another size or aspect become frame_w x frame_h

@@ -27,17 +27,17 @@
 //   for each frame: extract features; Status s = tracker.update(features, &out);
 #pragma once
 
-#include <Eigen/Core>
 #include <cstddef>  // before include/xfeat/features.h, which uses size_t without it
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "xfeat/features.h"
+#include "xfeat/geometry_options.h"
 #include "xfeat/matches.h"
 #include "xfeat/mnn_matcher.h"
 #include "xfeat/status.h"
-#include "runtime/track/geometric_verifier.h"
 #include "xfeat/track_frame.h"
 
 namespace xfeat {
@@ -76,6 +76,9 @@ class Tracker {
   static constexpr uint32_t kNoTrackId = std::numeric_limits<uint32_t>::max();
 
   explicit Tracker(const TrackerOptions& options = TrackerOptions());
+  ~Tracker();
+  Tracker(Tracker&&) noexcept;
+  Tracker& operator=(Tracker&&) noexcept;
   const TrackerOptions& options() const { return options_; }
   int capacity() const { return options_.capacity; }
 
@@ -116,15 +119,15 @@ class Tracker {
   void clear_anchor_tracks(int points);
   Status verify(int n, TrackFrame* out);
   // The shared end of both updates, for the n matches in matches_ (i0: the anchor's point) whose
-  // positions are in p0_, p1_ and out->points: verification, ids and ages (carried by the anchor's
+  // positions are in geometry_ and out->points: verification, ids and ages (carried by the anchor's
   // points in reference mode, by the current frame's `current_count` points otherwise).
   Status assign_tracks(int n, int current_count, TrackFrame* out);
 
   TrackerOptions options_;
   MnnMatcher matcher_;
   Matches matches_;
-  GeometricVerifier verifier_;
-  std::vector<Eigen::Vector2d> p0_, p1_;  // [capacity] matched positions, anchor and current
+  struct Geometry;  // the RANSAC verifier and the matched positions it fits (private: runtime/track/)
+  std::unique_ptr<Geometry> geometry_;
   std::vector<uint8_t> inliers_;          // [capacity]
 
   // The anchor: the frame matches go to (the previous frame, or the reference). -1 = none yet.

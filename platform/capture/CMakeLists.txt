@@ -15,7 +15,7 @@ add_library(xfeat_capture STATIC
   v4l2_source.cc
   v4l2_device_list.cc
   capture_thread.cc)
-target_include_directories(xfeat_capture PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(xfeat_capture PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(xfeat_capture PUBLIC xfeat_platform xfeat_image Threads::Threads)
 

@@ -13,4 +13,4 @@ add_library(xfeat_stream STATIC
   fd_sink.cc
   tcp_sink.cc
   open_sink.cc)
-target_include_directories(xfeat_stream PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(xfeat_stream PRIVATE ${PROJECT_SOURCE_DIR})

@@ -17,7 +17,7 @@ add_library(xfeat_kernels STATIC
   generic/u8_to_f32.cc
   isa_support.cc
 )
-target_include_directories(xfeat_kernels PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(xfeat_kernels PRIVATE ${PROJECT_SOURCE_DIR})
 
 # NEON variants (arm/, one kernel per file, runtime/kernels/arm/kernels_neon.h), compiled only for
 # aarch64 targets; the generated graph calls them when XFEAT_ISA is neon (cmake/GeneratedModel.cmake).

@@ -3,8 +3,7 @@
 add_library(xfeat_match STATIC
   f32_similarity_tile.cc
   mnn_matcher.cc)
-target_include_directories(xfeat_match PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(xfeat_match PUBLIC XFEAT_TOP_K=${XFEAT_TOP_K})
+target_include_directories(xfeat_match PRIVATE ${PROJECT_SOURCE_DIR})
 # aarch64: the NEON tile (arm/); x86-64 builds whose graphs need AVX-512F anyway (XFEAT_ISA=avx512,
 # cmake/KernelIsa.cmake): the AVX-512 tile (x86/). mnn_matcher.cc then calls it instead of the
 # generic one.

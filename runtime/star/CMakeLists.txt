@@ -6,7 +6,7 @@ add_library(xfeat_star STATIC
   dense_extractor.cc
   star_matcher.cc
   star_reference_tracker.cc)
-target_include_directories(xfeat_star PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(xfeat_star PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(xfeat_star PUBLIC xfeat_postprocess xfeat_match xfeat_threads xfeat_track)
 # Positions and offsets must round like torch's separate float32 mul/div/add: a fused
 # multiply-add (default on aarch64) would change the last bits.

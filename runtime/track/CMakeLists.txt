@@ -8,6 +8,6 @@ add_library(xfeat_track STATIC
   fundamental_solvers.cc
   geometric_verifier.cc
   tracker.cc)
-target_include_directories(xfeat_track PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(xfeat_track PUBLIC xfeat_match Eigen3::Eigen)
-target_compile_definitions(xfeat_track PUBLIC XFEAT_TOP_K=${XFEAT_TOP_K})
+target_include_directories(xfeat_track PRIVATE ${PROJECT_SOURCE_DIR})
+# Eigen stays inside the build: no installed header uses it (tests of the verifier do).
+target_link_libraries(xfeat_track PUBLIC xfeat_match $<BUILD_INTERFACE:Eigen3::Eigen>)

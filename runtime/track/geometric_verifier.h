@@ -14,24 +14,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "xfeat/geometry_options.h"
 #include "xfeat/status.h"
 
 namespace xfeat {
-
-enum class GeometryModel {
-  kNone,               // no verification: every match counts as an inlier
-  kHomography,         // x1 ~ H x0; 4-point normalised DLT; reprojection error in image 1
-  kFundamental8Point,  // x1^T F x0 = 0; normalised 8-point; Sampson distance
-  kFundamental7Point,  // as above, minimal 7-point samples (fewer iterations for equal confidence)
-};
-
-struct RansacOptions {
-  int max_iterations = 700;   // the budget; the published real-time demo's maxIters
-  double confidence = 0.995;  // stop once a better model is this unlikely; >= 1 always runs the budget
-  double threshold_px = 4.0;  // inlier if reprojection error (H) or Sampson distance (F) is below it
-  uint64_t seed = 0x5eed;     // the same seed draws the same samples: reproducible results
-  int refit_rounds = 3;       // least-squares refits of each new best model on its inliers (LO-RANSAC)
-};
 
 struct RansacResult {
   bool found = false;                               // a model with >= minimal-sample inliers

@@ -3,8 +3,19 @@
 #include <algorithm>
 #include <cstddef>
 #include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "runtime/track/geometric_verifier.h"
 
 namespace xfeat {
+
+struct Tracker::Geometry {
+  explicit Geometry(int capacity) : verifier(capacity), p0(capacity), p1(capacity) {}
+  GeometricVerifier verifier;
+  std::vector<Eigen::Vector2d> p0, p1;  // [capacity] matched positions, anchor and current
+};
 
 TrackerOptions TrackerOptions::realtime_demo() {
   TrackerOptions o;
@@ -21,11 +32,9 @@ Tracker::Tracker(const TrackerOptions& options)
     : options_(options),
       matcher_(std::max(options.capacity, 0)),
       matches_(std::max(options.capacity, 0)),
-      verifier_(std::max(options.capacity, 0)) {
+      geometry_(std::make_unique<Geometry>(std::max(options.capacity, 0))) {
   options_.capacity = std::max(options_.capacity, 0);
   const size_t cap = static_cast<size_t>(options_.capacity);
-  p0_.resize(cap);
-  p1_.resize(cap);
   inliers_.resize(cap);
   anchor_xy_.resize(2 * cap);
   anchor_descriptors_.resize(kDescriptorDim * cap);
@@ -34,6 +43,10 @@ Tracker::Tracker(const TrackerOptions& options)
   next_ids_.resize(cap);
   next_ages_.resize(cap);
 }
+
+Tracker::~Tracker() = default;
+Tracker::Tracker(Tracker&&) noexcept = default;
+Tracker& Tracker::operator=(Tracker&&) noexcept = default;
 
 Status Tracker::check_features(const Features& f, const char* what) const {
   if (f.count < 0 || f.count > f.capacity() || f.count > options_.capacity) {
@@ -77,7 +90,7 @@ Status Tracker::set_reference_points(int points) {
   return Status::ok();
 }
 
-// Fills out->points[k].inlier (and the homography in reference mode) for the n matches in p0_/p1_.
+// Fills out->points[k].inlier (and the homography in reference mode) for the n matches in geometry_.
 Status Tracker::verify(int n, TrackFrame* out) {
   const bool reference_mode = options_.mode == TrackingMode::kReferenceFrame;
   const GeometryModel model = reference_mode ? GeometryModel::kHomography : options_.verification;
@@ -87,7 +100,7 @@ Status Tracker::verify(int n, TrackFrame* out) {
   }
   RansacResult result;
   if (!reference_mode || n >= options_.min_matches_for_homography) {
-    if (Status s = verifier_.estimate(model, options_.ransac, p0_.data(), p1_.data(), n, &result, inliers_.data()); !s) {
+    if (Status s = geometry_->verifier.estimate(model, options_.ransac, geometry_->p0.data(), geometry_->p1.data(), n, &result, inliers_.data()); !s) {
       return s;
     }
   }
@@ -143,8 +156,8 @@ Status Tracker::update(const Features& current, TrackFrame* out) {
     const Match& m = matches_.pairs[k];
     const float* a = anchor_xy_.data() + 2 * static_cast<size_t>(m.i0);
     const float* c = current.xy.data() + 2 * static_cast<size_t>(m.i1);
-    p0_[k] = Eigen::Vector2d(a[0], a[1]);
-    p1_[k] = Eigen::Vector2d(c[0], c[1]);
+    geometry_->p0[k] = Eigen::Vector2d(a[0], a[1]);
+    geometry_->p1[k] = Eigen::Vector2d(c[0], c[1]);
     TrackedPoint& p = out->points[k];
     p.x = c[0];
     p.y = c[1];
@@ -181,8 +194,8 @@ Status Tracker::update_with_matches(const ReferenceMatch* matches, int n, TrackF
   for (int k = 0; k < n; ++k) {
     const ReferenceMatch& m = matches[k];
     matches_.pairs[k] = Match{m.reference_point, k, 0.0f};
-    p0_[k] = Eigen::Vector2d(m.reference_x, m.reference_y);
-    p1_[k] = Eigen::Vector2d(m.x, m.y);
+    geometry_->p0[k] = Eigen::Vector2d(m.reference_x, m.reference_y);
+    geometry_->p1[k] = Eigen::Vector2d(m.x, m.y);
     TrackedPoint& p = out->points[k];
     p.x = m.x;
     p.y = m.y;

@@ -4,3 +4,5 @@ xfeat_add_test(test_no_allocation SOURCES test_no_allocation.cc LIBS xfeat_runti
 # The static pool the graph's layers split over, and results identical at 1 to 4 threads.
 xfeat_add_test(test_thread_pool SOURCES test_thread_pool.cc LIBS xfeat_threads)
 xfeat_add_test(test_thread_invariance SOURCES test_thread_invariance.cc LIBS xfeat_runtime xfeat_model xfeat_platform)
+# Extractor(graph, arena, bytes): the caller's arena. Its own binary: it counts allocations too.
+xfeat_add_test(test_caller_arena SOURCES test_caller_arena.cc LIBS xfeat_runtime xfeat_model)

@@ -30,11 +30,14 @@ class AllocationCounter {
   // Resets the count to 0 and counts every allocation, on any thread, until stop().
   static void start() {
     allocations_.store(0, std::memory_order_relaxed);
+    largest_.store(0, std::memory_order_relaxed);
     counting_.store(true, std::memory_order_relaxed);
   }
   static void stop() { counting_.store(false, std::memory_order_relaxed); }
   // Allocations between the last start() and stop() (or now, while counting).
   static long count() { return allocations_.load(std::memory_order_relaxed); }
+  // The largest of them, in bytes (malloc and operator new; 0 for calloc and realloc).
+  static size_t largest() { return largest_.load(std::memory_order_relaxed); }
 
   // Counts one malloc and one operator new: 2 when the replacement is in effect in this binary,
   // so a silent interposition failure cannot pass a test for 0.
@@ -48,13 +51,18 @@ class AllocationCounter {
   }
 
   // For the replacement functions below.
-  static void note() {
-    if (counting_.load(std::memory_order_relaxed)) allocations_.fetch_add(1, std::memory_order_relaxed);
+  static void note(size_t bytes = 0) {
+    if (!counting_.load(std::memory_order_relaxed)) return;
+    allocations_.fetch_add(1, std::memory_order_relaxed);
+    size_t seen = largest_.load(std::memory_order_relaxed);
+    while (bytes > seen && !largest_.compare_exchange_weak(seen, bytes, std::memory_order_relaxed)) {
+    }
   }
 
  private:
   static inline std::atomic<bool> counting_{false};
   static inline std::atomic<long> allocations_{0};
+  static inline std::atomic<size_t> largest_{0};
 };
 
 }  // namespace xfeat::testing
@@ -62,7 +70,7 @@ class AllocationCounter {
 namespace xfeat::testing::allocation_counter_detail {
 
 inline void* allocate(size_t n, size_t align = alignof(std::max_align_t)) noexcept {
-  AllocationCounter::note();
+  AllocationCounter::note(n);
   if (n == 0) n = 1;
   return align <= alignof(std::max_align_t) ? __libc_malloc(n) : __libc_memalign(align, n);
 }
@@ -77,7 +85,7 @@ inline size_t to_size(std::align_val_t a) { return static_cast<size_t>(a); }
 namespace xfeat_counted_heap = xfeat::testing::allocation_counter_detail;
 
 extern "C" void* malloc(size_t n) {
-  xfeat::testing::AllocationCounter::note();
+  xfeat::testing::AllocationCounter::note(n);
   return __libc_malloc(n);
 }
 extern "C" void* calloc(size_t n, size_t m) {
