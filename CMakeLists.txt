@@ -33,6 +33,7 @@ add_subdirectory(runtime)
 add_subdirectory(platform)
 add_subdirectory(codegen)
 include(cmake/GeneratedModel.cmake) # runs xfeat-codegen: target xfeat_model
+add_subdirectory(pipeline)         # source -> tracks -> stream, the loop of `xfeat track`
 add_subdirectory(cli)
 add_subdirectory(bench)
 

@@ -10,9 +10,6 @@ add_executable(xfeat
   match_command.cc
   star_match.cc
   track_command.cc
-  sparse_track_pipeline.cc
-  star_track_pipeline.cc
-  track_drawing.cc
   devices_command.cc)
 target_link_libraries(xfeat PRIVATE
-  xfeat_cli_support xfeat_bench xfeat_runtime xfeat_star xfeat_model xfeat_platform xfeat_capture xfeat_stream)
+  xfeat_cli_support xfeat_pipeline xfeat_bench xfeat_runtime xfeat_star xfeat_model xfeat_platform xfeat_capture xfeat_stream)

@@ -1,26 +1,12 @@
 // `xfeat track`: frames in (image sequence, raw pipe, camera), tracked matches out, continuously.
-#include <sys/stat.h>
-
-#include <Eigen/Core>
-#include <Eigen/LU>
 #include <chrono>
 #include <cstdio>
-#include <memory>
 #include <string>
 
 #include "cli/command_line.h"
 #include "cli/commands.h"
-#include "cli/track_drawing.h"
-#include "cli/track_pipeline.h"
-#include "platform/capture/capture_thread.h"
-#include "platform/capture/frame_source_uri.h"
-#include "platform/capture/monotonic_clock.h"
-#include "platform/capture/open_frame_source.h"
+#include "pipeline/track_session.h"
 #include "platform/capture/v4l2_device_list.h"
-#include "platform/stream/frame_encoder.h"
-#include "platform/stream/open_sink.h"
-#include "runtime/extractor.h"
-#include "runtime/track/tracker.h"
 
 namespace xfeat::cli {
 namespace {
@@ -57,76 +43,6 @@ constexpr char kHelp[] =
     "  --quiet          no progress lines on stderr, only the final summary\n"
     "Frames of another size are resized to the graph's frame size; coordinates in the stream are\n"
     "in the source frame's pixels.\n";
-
-struct Summary {
-  uint64_t frames = 0;
-  uint64_t tracked = 0;  // sum over frames of tracked points
-  double seconds = 0;
-};
-
-Status make_dir(const std::string& dir) {
-  struct stat st;
-  if (::stat(dir.c_str(), &st) == 0)
-    return S_ISDIR(st.st_mode) ? Status::ok() : Status::error("--draw %s exists and is not a directory", dir.c_str());
-  if (::mkdir(dir.c_str(), 0755) != 0) return Status::error("cannot create --draw directory %s", dir.c_str());
-  return Status::ok();
-}
-
-// Frames come either straight from the source (files: every frame, in order) or, for cameras,
-// through a capture thread that always offers the newest frame and counts the ones dropped.
-class FrameFeed {
- public:
-  Status open(const std::string& uri, int w, int h) {
-    capture::FrameSourceUri parsed;
-    Status s = capture::parse_frame_source_uri(uri, &parsed);
-    if (s) s = capture::open_frame_source(uri, w, h, &source_);
-    live_ = parsed.kind == capture::SourceKind::kV4l2 || parsed.kind == capture::SourceKind::kLibcamera;
-    if (!s) return s;
-    if (live_) {
-      thread_ = std::make_unique<capture::CaptureThread>(*source_);
-      return thread_->start();
-    }
-    return source_->start();
-  }
-  Status next(capture::CapturedFrame* frame) {
-    constexpr int kTimeoutMs = 5000;
-    return live_ ? thread_->acquire(frame, kTimeoutMs) : source_->next(frame, kTimeoutMs);
-  }
-  void release(const capture::CapturedFrame& frame) {
-    if (live_) thread_->release(frame);
-  }
-  void stop() {
-    if (thread_) thread_->stop();
-    if (source_) source_->stop();
-  }
-  bool live() const { return live_; }
-  uint64_t dropped() const { return thread_ ? thread_->stats().dropped : 0; }
-  const char* describe() const { return source_ ? source_->describe() : "?"; }
-
- private:
-  std::unique_ptr<capture::FrameSource> source_;
-  std::unique_ptr<capture::CaptureThread> thread_;
-  bool live_ = false;
-};
-
-// Points and the homography from the graph's frame pixels to the source's: p_source = A p_frame
-// with A = [to_source_x 0 x0; 0 to_source_y y0; 0 0 1], so H becomes A H A^-1 (scaled to H22 = 1
-// as the tracker reports it).
-void to_source_pixels(const capture::SourceGeometry& g, TrackFrame* f) {
-  for (int i = 0; i < f->count; ++i) {
-    TrackedPoint& p = f->points[i];
-    p.x = g.x0 + p.x * g.to_source_x;
-    p.y = g.y0 + p.y * g.to_source_y;
-    p.prev_x = g.x0 + p.prev_x * g.to_source_x;
-    p.prev_y = g.y0 + p.prev_y * g.to_source_y;
-  }
-  if (!f->has_homography) return;
-  Eigen::Matrix3d a;
-  a << g.to_source_x, 0, g.x0, 0, g.to_source_y, g.y0, 0, 0, 1;
-  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> h(f->homography);
-  const Eigen::Matrix3d in_source = a * h * a.inverse();
-  h = in_source / in_source(2, 2);
-}
 
 Status parse_options(const CommandLine& cl, ExtractorOptions* ex, TrackerOptions* tr, int* reference_frame,
                      int* max_frames) {
@@ -181,90 +97,51 @@ int track_command(int argc, char** argv) {
       s = Status::error("no --source given and no V4L2 camera found; try --source images:DIR (see --help)");
     source_uri = "v4l2:" + camera;
   }
-  const std::string draw_dir = cl.get("--draw");
   if (!s) return fail("track", s);
-  if (reference_frame >= 0) tr_options.mode = TrackingMode::kReferenceFrame;
 
-  const std::unique_ptr<TrackPipeline> pipeline =
-      cl.has("--star") ? make_star_track_pipeline() : make_sparse_track_pipeline(ex_options, tr_options);
-  FrameFeed feed;
-  s = feed.open(source_uri, pipeline->frame_width(), pipeline->frame_height());
-  // The first frame is read before any output exists, so a source that fails at once (missing
-  // device, unreadable first image) leaves no empty stream file or drawing directory behind.
-  capture::CapturedFrame frame;
-  if (s) s = feed.next(&frame);
-  if (s && !draw_dir.empty()) s = make_dir(draw_dir);
-  std::unique_ptr<stream::MatchSink> sink;
-  if (s) s = stream::open_sink(cl.get("--out", "-").c_str(), stream::SinkOptions{}, &sink);
-  if (!s) {
-    feed.stop();
-    return fail("track", s);
-  }
+  TrackSessionOptions options;
+  options.source = source_uri;
+  options.sink = cl.get("--out", "-");
+  options.format = format;
+  options.draw_dir = cl.get("--draw");
+  options.extractor = ex_options;
+  options.tracker = tr_options;
+  options.reference_frame = reference_frame;
+  options.star = cl.has("--star");
+  options.max_frames = static_cast<uint64_t>(max_frames);
+  TrackSession session;
+  s = session.open(options);
+  if (!s) return fail("track", s);
   const bool quiet = cl.has("--quiet");
-  if (!quiet) std::fprintf(stderr, "xfeat track: %s -> %s (%s)\n", feed.describe(), sink->uri(), format_name.c_str());
+  if (!quiet)
+    std::fprintf(stderr, "xfeat track: %s -> %s (%s)\n", session.source_name(), session.sink_name(), format_name.c_str());
 
-  TrackFrame out(pipeline->capacity());
-  stream::FrameEncoder encoder(format, pipeline->capacity(),
-                               stream::JsonlOptions{tr_options.mode == TrackingMode::kReferenceFrame});
-  TrackDrawing drawing;
-  Summary sum;
-  const auto start = std::chrono::steady_clock::now();
-  auto last_progress = start;
-  for (uint64_t index = 0; s && !frame.end_of_stream; ++index) {
-    const int64_t got_us = capture::monotonic_us();
-    const bool before_reference = reference_frame >= 0 && index < static_cast<uint64_t>(reference_frame);
-    if (!before_reference) {  // frames before the reference are read, not tracked
-      s = pipeline->track(frame.image, reference_frame >= 0 && index == static_cast<uint64_t>(reference_frame), &out);
-      if (s && !draw_dir.empty()) {
-        char name[64];
-        std::snprintf(name, sizeof name, "/frame_%06llu.png", static_cast<unsigned long long>(index));
-        s = drawing.draw_and_write(frame.image, out, draw_dir + name);
-      }
-      if (s) {
-        out.frame = index;
-        out.t_capture_us = frame.t_capture_us;
-        to_source_pixels(frame.source, &out);
-        // Cameras stamp frames with CLOCK_MONOTONIC, so latency is capture to output; files have no
-        // capture clock, so it is read to output.
-        const int64_t now_us = capture::monotonic_us();
-        out.latency_ms = static_cast<float>((now_us - (feed.live() ? frame.t_capture_us : got_us)) / 1000.0);
-        s = encoder.encode(out);
-      }
-      if (s) s = sink->write(encoder.data(), encoder.size());
-      if (s) {
-        ++sum.frames;
-        sum.tracked += out.count;
-      }
-    }
-    feed.release(frame);
+  auto last_progress = std::chrono::steady_clock::now();
+  while (s && !session.done()) {
+    s = session.step();
     const auto now = std::chrono::steady_clock::now();
     if (s && !quiet && now - last_progress > std::chrono::seconds(2)) {
       last_progress = now;
-      std::fprintf(stderr, "xfeat track: frame %llu, %d tracks, %.1f FPS\n", static_cast<unsigned long long>(index),
-                   out.count, sum.frames / std::chrono::duration<double>(now - start).count());
+      std::fprintf(stderr, "xfeat track: frame %llu, %d tracks, %.1f FPS\n",
+                   static_cast<unsigned long long>(session.summary().frames), session.last_count(),
+                   session.fps_so_far());
     }
-    if (s && max_frames > 0 && index + 1 >= static_cast<uint64_t>(max_frames)) break;
-    if (s) s = feed.next(&frame);
   }
-  sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // Per-client figures first: close() frees the client slots.
-  const stream::SinkStats stats = sink->stats();
-  const Status closed = sink->close();
-  feed.stop();
+  const Status closed = session.close();
   if (s && !closed) s = closed;
 
-  const uint64_t ids = pipeline->track_ids();
+  const TrackSummary& sum = session.summary();
   std::fprintf(stderr,
                "xfeat track: %llu frames in %.2f s (%.2f FPS), %.1f tracks/frame, mean track length %.2f frames, "
                "%llu camera frames dropped; sink %s: %llu frames sent, %llu lost by slow clients\n",
-               static_cast<unsigned long long>(sum.frames), sum.seconds, sum.frames / std::max(sum.seconds, 1e-9),
-               sum.frames ? double(sum.tracked) / sum.frames : 0.0, ids ? double(sum.tracked) / ids : 0.0,
-               static_cast<unsigned long long>(feed.dropped()), sink->uri(),
-               static_cast<unsigned long long>(stats.frames_sent), static_cast<unsigned long long>(stats.frames_dropped));
-  for (int c = 0; c < stats.client_count; ++c)
-    std::fprintf(stderr, "  client %d %s: %llu sent, %llu lost\n", stats.clients[c].id, stats.clients[c].peer,
-                 static_cast<unsigned long long>(stats.clients[c].frames_sent),
-                 static_cast<unsigned long long>(stats.clients[c].frames_dropped));
+               static_cast<unsigned long long>(sum.frames), sum.seconds, sum.fps(), sum.tracks_per_frame(),
+               sum.mean_track_length(), static_cast<unsigned long long>(sum.camera_dropped), session.sink_name(),
+               static_cast<unsigned long long>(sum.sink.frames_sent),
+               static_cast<unsigned long long>(sum.sink.frames_dropped));
+  for (int c = 0; c < sum.sink.client_count; ++c)
+    std::fprintf(stderr, "  client %d %s: %llu sent, %llu lost\n", sum.sink.clients[c].id, sum.sink.clients[c].peer,
+                 static_cast<unsigned long long>(sum.sink.clients[c].frames_sent),
+                 static_cast<unsigned long long>(sum.sink.clients[c].frames_dropped));
   if (!s) return fail("track", s);
   return 0;
 }

@@ -1,12 +1,12 @@
 // Semi-dense XFeat* tracking for `xfeat track --star`: each frame's dense points (both scales)
 // matched to the reference frame's, which are extracted once and kept by the
 // StarReferenceTracker, and refined by the fine matcher.
-#include "cli/track_pipeline.h"
+#include "pipeline/track_pipeline.h"
 #include "runtime/star/dense_extractor.h"
 #include "runtime/star/star_reference_tracker.h"
 #include "xfeat_model.h"
 
-namespace xfeat::cli {
+namespace xfeat {
 namespace {
 
 class StarTrackPipeline : public TrackPipeline {
@@ -40,4 +40,4 @@ std::unique_ptr<TrackPipeline> make_star_track_pipeline() {
   return std::make_unique<StarTrackPipeline>(model::default_star_model());
 }
 
-}  // namespace xfeat::cli
+}  // namespace xfeat

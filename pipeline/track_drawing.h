@@ -11,7 +11,7 @@
 #include "runtime/status.h"
 #include "runtime/track/track_frame.h"
 
-namespace xfeat::cli {
+namespace xfeat {
 
 class TrackDrawing {
  public:
@@ -34,4 +34,4 @@ class TrackDrawing {
   std::unordered_map<uint32_t, Trail> trails_;  // debugging output: allocation here is fine
 };
 
-}  // namespace xfeat::cli
+}  // namespace xfeat

@@ -1,11 +1,11 @@
-#include "cli/track_drawing.h"
+#include "pipeline/track_drawing.h"
 
 #include <cmath>
 #include <cstdlib>
 
 #include "platform/io/image_file.h"
 
-namespace xfeat::cli {
+namespace xfeat {
 namespace {
 
 constexpr uint8_t kInlier[3] = {40, 230, 60};
@@ -76,4 +76,4 @@ Status TrackDrawing::draw_and_write(const image::GrayView& frame, const TrackFra
   return io::write_png_rgb(path, rgb_.data(), w_, h_);
 }
 
-}  // namespace xfeat::cli
+}  // namespace xfeat

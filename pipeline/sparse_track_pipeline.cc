@@ -1,9 +1,9 @@
 // Sparse XFeat tracking for `xfeat track`: keypoints of each frame, mutual nearest neighbours to
 // the previous (or reference) frame's, tracks by the Tracker.
-#include "cli/track_pipeline.h"
+#include "pipeline/track_pipeline.h"
 #include "xfeat_model.h"
 
-namespace xfeat::cli {
+namespace xfeat {
 namespace {
 
 class SparseTrackPipeline : public TrackPipeline {
@@ -36,4 +36,4 @@ std::unique_ptr<TrackPipeline> make_sparse_track_pipeline(const ExtractorOptions
   return std::make_unique<SparseTrackPipeline>(extractor, tracker);
 }
 
-}  // namespace xfeat::cli
+}  // namespace xfeat

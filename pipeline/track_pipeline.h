@@ -14,7 +14,7 @@
 #include "runtime/track/track_frame.h"
 #include "runtime/track/tracker.h"
 
-namespace xfeat::cli {
+namespace xfeat {
 
 class TrackPipeline {
  public:
@@ -40,4 +40,4 @@ std::unique_ptr<TrackPipeline> make_sparse_track_pipeline(const ExtractorOptions
 // XFeat* reference-frame tracking with the real-time demo's homography settings.
 std::unique_ptr<TrackPipeline> make_star_track_pipeline();
 
-}  // namespace xfeat::cli
+}  // namespace xfeat

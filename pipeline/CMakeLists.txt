@@ -1,0 +1,11 @@
+# Source to tracks to stream, as a library: the loop of `xfeat track`, for programs of their own.
+add_library(xfeat_pipeline STATIC
+  frame_feed.cc
+  source_pixels.cc
+  sparse_track_pipeline.cc
+  star_track_pipeline.cc
+  track_drawing.cc
+  track_session.cc)
+target_include_directories(xfeat_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(xfeat_pipeline PUBLIC
+  xfeat_runtime xfeat_star xfeat_model xfeat_platform xfeat_capture xfeat_stream)
