@@ -54,8 +54,9 @@ add_subdirectory(runtime)
 add_subdirectory(platform)
 add_subdirectory(codegen)
 target_link_libraries(xfeat_model_support INTERFACE xfeat_headers xfeat_kernels xfeat_threads)
-include(cmake/Install.cmake)      # xfeat::* aliases, install rules, package config, CPack
 include(cmake/GeneratedModel.cmake) # runs xfeat-codegen: target xfeat_model
+add_subdirectory(pipeline)         # source -> tracks -> stream, the loop of `xfeat track`
+include(cmake/Install.cmake)      # xfeat::* aliases, install rules, package config
 add_subdirectory(cli)
 add_subdirectory(bench)
 add_subdirectory(python)          # the xfeat_edge Python module (host builds with pybind11)
@@ -72,7 +73,7 @@ add_library(xfeat::model ALIAS xfeat_model)
 target_include_directories(xfeat_model PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/xfeat/model>)
 xfeat_install_libraries(xfeat_model)
 install(FILES ${PROJECT_BINARY_DIR}/generated/xfeat_model.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xfeat/model)
-xfeat_install_package_files(xfeat_capture xfeat_stream xfeat_platform xfeat_star xfeat_model xfeat_runtime
+xfeat_install_package_files(xfeat_pipeline xfeat_capture xfeat_stream xfeat_platform xfeat_star xfeat_model xfeat_runtime
   xfeat_track xfeat_match xfeat_postprocess xfeat_image xfeat_kernels xfeat_threads)
 install(TARGETS xfeat RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET xfeat-codegen)

@@ -1,15 +1,14 @@
 # The installed library: xfeat::* targets (also as aliases in this tree, for add_subdirectory
 # users), cmake --install rules in GNUInstallDirs places, xfeat-edgeConfig.cmake with its version
-# file and exported targets, the xfeat-edge.pc pkg-config file, and CPack .deb packages.
+# file and exported targets, the xfeat-edge.pc pkg-config file (CPack: cmake/Packaging.cmake).
 #
 #   cmake --install build --prefix /opt/xfeat      # then, in a board project:
 #   find_package(xfeat-edge REQUIRED)               # CMAKE_PREFIX_PATH=/opt/xfeat
 #   target_link_libraries(app PRIVATE xfeat::pipeline xfeat::model)
 #   pkg-config --cflags --libs xfeat-edge           # PKG_CONFIG_PATH=/opt/xfeat/lib/.../pkgconfig
 
-# Libraries in link order (each after the ones that use it), as pkg-config lists them. The
-# pipeline and the generated model join when they exist.
-set(_xfeat_libraries xfeat_capture xfeat_stream xfeat_platform xfeat_star xfeat_runtime xfeat_track
+# The libraries (the generated model, xfeat::model, joins at the end of CMakeLists.txt).
+set(_xfeat_libraries xfeat_pipeline xfeat_capture xfeat_stream xfeat_platform xfeat_star xfeat_runtime xfeat_track
   xfeat_match xfeat_postprocess xfeat_image xfeat_kernels xfeat_threads)
 foreach(_t IN LISTS _xfeat_libraries)
   string(REGEX REPLACE "^xfeat_" "" _name ${_t})

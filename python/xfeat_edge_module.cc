@@ -64,7 +64,8 @@ struct PyFeatures {
 
 class PyExtractor {
  public:
-  PyExtractor(int top_k, float threshold, int threads) : extractor_(model::default_graph(), options(top_k, threshold, threads)) {
+  PyExtractor(int top_k, float threshold, int threads)
+      : extractor_(model::default_graph(), options(top_k, threshold, threads)) {
     check(extractor_.initialization_status());
   }
 
@@ -199,7 +200,8 @@ class PySource {
     if (frame.end_of_stream) throw py::stop_iteration();
     const image::GrayView& v = frame.image;
     py::array_t<uint8_t> gray({v.height, v.width});
-    for (int y = 0; y < v.height; ++y) std::memcpy(gray.mutable_data() + static_cast<size_t>(y) * v.width, v.row(y), v.width);
+    for (int y = 0; y < v.height; ++y)
+      std::memcpy(gray.mutable_data() + static_cast<size_t>(y) * v.width, v.row(y), v.width);
     const capture::SourceGeometry& g = frame.source;
     return py::make_tuple(gray, frame.t_capture_us, py::make_tuple(g.x0, g.y0, g.to_source_x, g.to_source_y));
   }

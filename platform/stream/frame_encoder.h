@@ -12,14 +12,10 @@
 
 #include "platform/stream/jsonl_format.h"
 #include "xfeat/status.h"
+#include "xfeat/stream_format.h"
 #include "xfeat/track_frame.h"
 
 namespace xfeat::stream {
-
-enum class StreamFormat { kJsonl, kBinary };
-
-// "jsonl" or "binary" (command-line spelling).
-Status parse_stream_format(const char* name, StreamFormat* out);
 
 class FrameEncoder {
  public:

@@ -61,15 +61,15 @@ TEST(CallerArena, SameFeaturesAsTheOwnedArenaWithoutAllocating) {
   AllocationCounter::stop();
   ASSERT_TRUE(s) << s.message();
   EXPECT_EQ(AllocationCounter::count(), 0) << "heap allocations during extract() on the caller's arena";
-  EXPECT_EQ(guest.dense(model::default_graph().heatmap), reinterpret_cast<const float*>(
-                                                             arena.data + model::default_graph().heatmap.offset));
+  EXPECT_EQ(guest.dense(model::default_graph().heatmap),
+            reinterpret_cast<const float*>(arena.data + model::default_graph().heatmap.offset));
 
   ASSERT_EQ(got.count, expected.count);
   ASSERT_GT(got.count, 0);
   EXPECT_EQ(std::memcmp(got.xy.data(), expected.xy.data(), sizeof(float) * 2 * got.count), 0);
   EXPECT_EQ(std::memcmp(got.scores.data(), expected.scores.data(), sizeof(float) * got.count), 0);
-  EXPECT_EQ(std::memcmp(got.descriptors.data(), expected.descriptors.data(), sizeof(float) * kDescriptorDim * got.count),
-            0);
+  EXPECT_EQ(
+      std::memcmp(got.descriptors.data(), expected.descriptors.data(), sizeof(float) * kDescriptorDim * got.count), 0);
 }
 
 TEST(CallerArena, TooSmallIsAStatus) {
