@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #include "xfeat/frame_fit.h"
 #include "xfeat/gray_image.h"
@@ -50,6 +51,21 @@ class FrameSource {
   // Waits at most timeout_ms (negative: no limit) for the next frame. No heap allocation in
   // steady state for camera and raw sources (image files are decoded, which allocates).
   virtual Status next(CapturedFrame* out, int timeout_ms) = 0;
+
+  // As next(), but the pixels go straight into `dst` (frame_width() x frame_height(), rows
+  // stride_bytes apart; out->image views it): the slot of a CaptureThread's ring, so a camera
+  // frame is converted once into the buffer the consumer reads and never copied again. Camera
+  // sources write there directly; the default copies next()'s frame.
+  virtual Status next_into(CapturedFrame* out, uint8_t* dst, int stride_bytes, int timeout_ms) {
+    Status s = next(out, timeout_ms);
+    const image::GrayView src = out->image;
+    // A frame of another size stays where it is, for the caller to refuse.
+    if (!s || out->end_of_stream || src.width != frame_width() || src.height != frame_height()) return s;
+    for (int y = 0; y < src.height; ++y)
+      std::memcpy(dst + static_cast<long>(y) * stride_bytes, src.row(y), static_cast<size_t>(src.width));
+    out->image = image::GrayView{dst, src.width, src.height, stride_bytes};
+    return s;
+  }
 
   // Releases everything start() acquired. Safe to call twice or without start().
   virtual void stop() = 0;

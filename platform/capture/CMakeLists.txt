@@ -39,7 +39,7 @@ if(XFEAT_LIBCAMERA STREQUAL "ON" OR (XFEAT_LIBCAMERA STREQUAL "AUTO" AND NOT CMA
 endif()
 if(_xfeat_with_libcamera)
   message(STATUS "xfeat_capture: libcamera ${LIBCAMERA_VERSION} source enabled")
-  target_sources(xfeat_capture PRIVATE libcamera_source.cc)
+  target_sources(xfeat_capture PRIVATE libcamera_source.cc libcamera_manager.cc)
   target_link_libraries(xfeat_capture PRIVATE PkgConfig::LIBCAMERA)
 else()
   message(STATUS "xfeat_capture: libcamera source not built")

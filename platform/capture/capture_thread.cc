@@ -1,7 +1,6 @@
 #include "platform/capture/capture_thread.h"
 
 #include <chrono>
-#include <cstring>
 #include <system_error>
 
 namespace xfeat::capture {
@@ -55,37 +54,34 @@ int CaptureThread::free_slot_locked() const {
 void CaptureThread::run() {
   CapturedFrame frame;
   for (;;) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (stop_requested_) break;
-    }
-    Status s = source_.next(&frame, options_.source_timeout_ms);
     std::unique_lock<std::mutex> lock(mutex_);
-    if (!s || frame.end_of_stream) {
-      source_status_ = s;
-      break;
-    }
-    if (frame.image.width != slots_[0].frame.image.width || frame.image.height != slots_[0].frame.image.height) {
-      source_status_ = Status::error("%s: frame is %dx%d, expected %dx%d", source_.describe(), frame.image.width,
-                                     frame.image.height, slots_[0].frame.image.width, slots_[0].frame.image.height);
-      break;
-    }
+    if (stop_requested_) break;
+    // The source writes into the free slot itself (FrameSource::next_into): no copy here.
     const int index = free_slot_locked();
     Slot& slot = slots_[static_cast<size_t>(index)];
     slot.state = SlotState::kFilling;
     lock.unlock();
 
-    // Copy outside the lock: the consumer may acquire the previous frame meanwhile.
     const int w = slot.frame.image.width;
-    for (int y = 0; y < slot.frame.image.height; ++y) {
-      std::memcpy(slot.pixels.data() + static_cast<size_t>(y) * w, frame.image.row(y), static_cast<size_t>(w));
+    Status s = source_.next_into(&frame, slot.pixels.data(), w, options_.source_timeout_ms);
+    lock.lock();
+    if (!s || frame.end_of_stream) {
+      slot.state = SlotState::kFree;
+      source_status_ = s;
+      break;
+    }
+    if (frame.image.width != w || frame.image.height != slot.frame.image.height ||
+        frame.image.data != slot.pixels.data()) {
+      slot.state = SlotState::kFree;
+      source_status_ = Status::error("%s: frame is %dx%d, expected %dx%d in the ring slot", source_.describe(),
+                                     frame.image.width, frame.image.height, w, slot.frame.image.height);
+      break;
     }
     slot.frame.t_capture_us = frame.t_capture_us;
     slot.frame.sequence = frame.sequence;
     slot.frame.source = frame.source;
     slot.frame.end_of_stream = false;
 
-    lock.lock();
     if (have_sequence_ && frame.sequence > last_sequence_ + 1) stats_.source_gaps += frame.sequence - last_sequence_ - 1;
     have_sequence_ = true;
     last_sequence_ = frame.sequence;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "platform/capture/frame_converter.h"
+#include "platform/capture/libcamera_manager.h"
 #include "platform/capture/source_error.h"
 
 namespace xfeat::capture {
@@ -63,6 +64,11 @@ class LibcameraSource final : public FrameSource {
   }
 
   Status next(CapturedFrame* out, int timeout_ms) override {
+    return next_into(out, frame_.pixels.data(), frame_w_, timeout_ms);
+  }
+
+  // Converts the camera's buffer straight into dst (a CaptureThread slot), then requeues it.
+  Status next_into(CapturedFrame* out, uint8_t* dst, int stride_bytes, int timeout_ms) override {
     if (!running_) return source_error(name_, "next() before a successful start()");
     libcamera::Request* request = nullptr;
     {
@@ -85,10 +91,10 @@ class LibcameraSource final : public FrameSource {
     if (meta.status != libcamera::FrameMetadata::FrameSuccess) {
       s = source_error(name_, "frame %u failed in the camera pipeline", meta.sequence);
     } else {
-      s = converter_.convert(map.luma, map.luma_bytes, frame_.pixels.data(), frame_w_);
+      s = converter_.convert(map.luma, map.luma_bytes, dst, stride_bytes);
       if (!s) s = source_error(name_, "%s", s.message());
     }
-    out->image = image::view_of(frame_);
+    out->image = image::GrayView{dst, frame_w_, frame_h_, stride_bytes};
     out->t_capture_us = static_cast<int64_t>(meta.timestamp / 1000);  // ns, CLOCK_BOOTTIME/MONOTONIC
     out->sequence = meta.sequence;
     out->source = converter_.geometry();
@@ -118,8 +124,7 @@ class LibcameraSource final : public FrameSource {
     acquired_ = false;
     config_.reset();
     camera_.reset();
-    if (manager_) manager_->stop();
-    manager_.reset();
+    manager_.reset();  // the last user stops it
     {
       std::lock_guard<std::mutex> lock(mutex_);
       completed_count_ = 0;
@@ -143,11 +148,8 @@ class LibcameraSource final : public FrameSource {
 
   Status start_camera() {
     quiet_libcamera_logs();
-    manager_ = std::make_unique<libcamera::CameraManager>();
-    if (manager_->start() != 0) {
-      manager_.reset();
-      return source_error(name_, "libcamera camera manager failed to start");
-    }
+    manager_ = shared_camera_manager();
+    if (!manager_) return source_error(name_, "libcamera camera manager failed to start");
     std::vector<std::shared_ptr<libcamera::Camera>> cameras = manager_->cameras();
     if (index_ < 0 || static_cast<size_t>(index_) >= cameras.size()) {
       if (cameras.empty()) return source_error(name_, "no libcamera cameras found");
@@ -260,7 +262,7 @@ class LibcameraSource final : public FrameSource {
   char name_[32];
   std::string description_;
 
-  std::unique_ptr<libcamera::CameraManager> manager_;
+  std::shared_ptr<libcamera::CameraManager> manager_;  // shared by the process (libcamera_manager.h)
   std::shared_ptr<libcamera::Camera> camera_;
   bool acquired_ = false;
   bool running_ = false;
@@ -292,11 +294,11 @@ Status open_libcamera_source(int index, int frame_w, int frame_h, FitMode fit, i
 
 std::string list_libcamera_cameras() {
   quiet_libcamera_logs();
-  libcamera::CameraManager manager;
-  if (manager.start() != 0) return "libcamera: camera manager failed to start\n";
+  const std::shared_ptr<libcamera::CameraManager> manager = shared_camera_manager();
+  if (!manager) return "libcamera: camera manager failed to start\n";
   std::string text;
   {  // every Camera reference must be gone before the manager stops
-    const std::vector<std::shared_ptr<libcamera::Camera>> cameras = manager.cameras();
+    const std::vector<std::shared_ptr<libcamera::Camera>> cameras = manager->cameras();
     for (size_t i = 0; i < cameras.size(); ++i) {
       const std::optional<std::string> model = cameras[i]->properties().get(libcamera::properties::Model);
       text += "libcamera:" + std::to_string(i) + "  " + cameras[i]->id();
@@ -305,7 +307,6 @@ std::string list_libcamera_cameras() {
     }
   }
   if (text.empty()) text = "no libcamera cameras found\n";
-  manager.stop();
   return text;
 }
 

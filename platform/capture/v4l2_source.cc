@@ -227,6 +227,10 @@ Status V4l2Source::requeue(uint32_t index) {
 }
 
 Status V4l2Source::next(CapturedFrame* out, int timeout_ms) {
+  return next_into(out, frame_.pixels.data(), frame_.width, timeout_ms);
+}
+
+Status V4l2Source::next_into(CapturedFrame* out, uint8_t* dst, int stride_bytes, int timeout_ms) {
   if (!failure_) return failure_;
   if (!streaming_) return error("next() before a successful start()");
   const int64_t deadline_us = timeout_ms < 0 ? 0 : monotonic_us() + static_cast<int64_t>(timeout_ms) * 1000;
@@ -267,15 +271,14 @@ Status V4l2Source::next(CapturedFrame* out, int timeout_ms) {
     }
     const MappedBuffer& mapped = buffers_[buf.index];
     const size_t bytes = buf.bytesused > 0 && buf.bytesused <= mapped.length ? buf.bytesused : mapped.length;
-    Status converted = converter_.convert(static_cast<const uint8_t*>(mapped.data), bytes, frame_.pixels.data(),
-                                          frame_.width);
+    Status converted = converter_.convert(static_cast<const uint8_t*>(mapped.data), bytes, dst, stride_bytes);
     // The buffer goes back to the driver before the frame is used: the conversion owns a copy.
     Status queued = requeue(buf.index);
     if (!converted) return failure_ = error("buffer %u: %s", buf.index, converted.message());
     if (!queued) failure_ = queued;  // deliver this frame; the next call reports the loss
 
     const bool monotonic = (buf.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) == V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC;
-    out->image = image::view_of(frame_);
+    out->image = image::GrayView{dst, config_.frame_w, config_.frame_h, stride_bytes};
     out->t_capture_us = monotonic ? static_cast<int64_t>(buf.timestamp.tv_sec) * 1000000 + buf.timestamp.tv_usec
                                   : monotonic_us();
     out->sequence = buf.sequence;

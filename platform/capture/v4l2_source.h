@@ -44,6 +44,8 @@ class V4l2Source final : public FrameSource {
 
   Status start() override;
   Status next(CapturedFrame* out, int timeout_ms) override;
+  // Converts the driver's buffer straight into dst (a CaptureThread slot), then requeues it.
+  Status next_into(CapturedFrame* out, uint8_t* dst, int stride_bytes, int timeout_ms) override;
   void stop() override;
   const char* describe() const override { return description_.c_str(); }
   int frame_width() const override { return config_.frame_w; }
@@ -82,7 +84,7 @@ class V4l2Source final : public FrameSource {
   double fps_ = 0;          // as the driver reports it; 0 when unknown
   bool fps_settable_ = false;
   FrameConverter converter_;
-  image::GrayImage frame_;  // the frame handed out by next()
+  image::GrayImage frame_;  // the frame handed out by next() (next_into() uses the caller's buffer)
   Status failure_;          // sticky once the device is gone
   uint64_t corrupt_frames_ = 0;
   std::string description_;

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
+#include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "platform/capture/capture_thread.h"
 #include "tests/capture/scripted_frame_source.h"
@@ -169,6 +172,61 @@ TEST(CaptureThread, StopJoinsAWhileStreaming) {
   // And starts again.
   ASSERT_TRUE(capture.start());
   ASSERT_TRUE(capture.acquire(&frame, 1000));
+  capture.stop();
+}
+
+// Sources write into the ring slot the consumer then reads (FrameSource::next_into): the thread
+// copies nothing, and next() is never called.
+class SlotWritingSource final : public FrameSource {
+ public:
+  Status start() override { return Status::ok(); }
+  Status next(CapturedFrame*, int) override { return Status::error("next() called: a copy was made"); }
+  Status next_into(CapturedFrame* out, uint8_t* dst, int stride_bytes, int) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (frames_ == 3) {
+      *out = CapturedFrame{};
+      out->end_of_stream = true;
+      return Status::ok();
+    }
+    for (int y = 0; y < 4; ++y) std::memset(dst + y * stride_bytes, 10 + frames_, 8);
+    out->image = image::GrayView{dst, 8, 4, stride_bytes};
+    out->sequence = frames_++;
+    std::lock_guard<std::mutex> lock(mutex_);
+    written_.push_back(dst);
+    return Status::ok();
+  }
+  void stop() override {}
+  const char* describe() const override { return "slot-writing"; }
+  int frame_width() const override { return 8; }
+  int frame_height() const override { return 4; }
+  bool wrote_to(const uint8_t* p) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const uint8_t* w : written_)
+      if (w == p) return true;
+    return false;
+  }
+
+ private:
+  int frames_ = 0;
+  std::mutex mutex_;
+  std::vector<const uint8_t*> written_;
+};
+
+TEST(CaptureThread, HandsOutTheSlotTheSourceWroteWithoutACopy) {
+  SlotWritingSource source;
+  CaptureThread capture(source);
+  ASSERT_TRUE(capture.start());
+  CapturedFrame frame;
+  int frames = 0;
+  Status s;
+  while ((s = capture.acquire(&frame, 1000)) && !frame.end_of_stream) {
+    EXPECT_TRUE(source.wrote_to(frame.image.data)) << "the frame handed out is not the source's slot";
+    EXPECT_EQ(frame.image.row(3)[7], 10 + frame.sequence);
+    capture.release(frame);
+    ++frames;
+  }
+  EXPECT_TRUE(s) << s.message();
+  EXPECT_GT(frames, 0);
   capture.stop();
 }
 

@@ -5,6 +5,8 @@
 
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "platform/capture/libcamera_source.h"
 #include "xfeat/open_frame_source.h"
@@ -30,6 +32,21 @@ TEST(LibcameraSource, NoCameraIsAClearError) {
       << m;
   source->stop();
   source->stop();  // twice is fine
+}
+
+// libcamera aborts on a second CameraManager: listings and sources at once share one.
+TEST(LibcameraSource, ConcurrentUsersShareOneCameraManager) {
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([] {
+      for (int i = 0; i < 5; ++i) {
+        std::unique_ptr<FrameSource> source;
+        if (open_frame_source("libcamera:0", 480, 360, &source) && source->start()) source->stop();
+        EXPECT_FALSE(list_libcamera_cameras().empty());
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
 }
 
 TEST(LibcameraSource, ListingSaysWhatItFound) {

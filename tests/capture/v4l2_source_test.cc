@@ -159,6 +159,29 @@ TEST(V4l2Source, CyclesBuffersInQueueOrderAndDeliversExactLuma) {
   }
 }
 
+// next_into(): the luma goes straight into the caller's buffer (a CaptureThread slot), with its
+// stride, and the driver's buffer is requeued.
+TEST(V4l2Source, NextIntoConvertsStraightIntoTheCallersBuffer) {
+  FakeV4l2Device device;
+  FakeV4l2Node& n = add_webcam(device);
+  V4l2Source source(device, config_for("/dev/video0", 64, 48));
+  ASSERT_TRUE(source.start());
+  constexpr int kStride = 80;
+  std::vector<uint8_t> slot(static_cast<size_t>(kStride) * 48, 0xee);
+  CapturedFrame frame;
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(source.next_into(&frame, slot.data(), kStride, kTimeoutMs)) << i;
+    ASSERT_EQ(frame.image.data, slot.data());
+    ASSERT_EQ(frame.image.stride_bytes, kStride);
+    const std::vector<uint8_t> want = testing::expected_luma(64, 48, static_cast<uint64_t>(i));
+    for (int y = 0; y < 48; ++y) {
+      ASSERT_EQ(0, std::memcmp(&slot[static_cast<size_t>(y) * kStride], &want[static_cast<size_t>(y) * 64], 64)) << y;
+      ASSERT_EQ(slot[static_cast<size_t>(y) * kStride + 64], 0xee) << "wrote past the row";
+    }
+  }
+  EXPECT_EQ(n.queued.size(), n.dequeued.size() + static_cast<size_t>(source.buffer_count()));
+}
+
 TEST(V4l2Source, EagainAndEintrAreRetried) {
   FakeV4l2Device device;
   FakeV4l2Node& n = add_webcam(device);
