@@ -1,8 +1,8 @@
 # systemd units (firmware_examples/*/*.service, their ExecStart pointed at the installed xfeat)
 # and CPack: one .deb per build, amd64 from a native build, arm64 from the aarch64 cross build.
 #
-#   cpack --config build/CPackConfig.cmake -B build/packages            # xfeat-edge_*_amd64.deb
-#   cpack --config build-aarch64/CPackConfig.cmake -B build-aarch64/packages   # ..._arm64.deb
+#   (cd build && cpack -B packages)           # packages/xfeat-edge_0.1.0_amd64.deb
+#   (cd build-aarch64 && cpack -B packages)   # packages/xfeat-edge_0.1.0_arm64.deb
 file(GLOB _xfeat_units ${PROJECT_SOURCE_DIR}/firmware_examples/*/*.service)
 foreach(_unit IN LISTS _xfeat_units)
   get_filename_component(_name ${_unit} NAME)
@@ -22,6 +22,9 @@ else()
   set(_deb_arch ${CMAKE_SYSTEM_PROCESSOR})
 endif()
 
+if(NOT PROJECT_IS_TOP_LEVEL)  # a parent project packages itself
+  return()
+endif()
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME xfeat-edge)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -39,5 +42,4 @@ else()
 endif()
 # Building programs against the package (find_package, pkg-config) needs the link-time files.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libstb-dev, pkg-config")
-set(CPACK_OUTPUT_FILE_PREFIX packages)
 include(CPack)

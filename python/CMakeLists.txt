@@ -21,7 +21,7 @@ pybind11_add_module(xfeat_edge NO_EXTRAS xfeat_edge_module.cc)
 target_include_directories(xfeat_edge PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(xfeat_edge PRIVATE xfeat_runtime xfeat_model xfeat_capture xfeat_image)
 set_target_properties(xfeat_edge PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set(XFEAT_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+set(XFEAT_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
   "Where cmake --install puts the xfeat_edge module (relative to the prefix)")
 install(TARGETS xfeat_edge LIBRARY DESTINATION ${XFEAT_PYTHON_INSTALL_DIR})
 set(XFEAT_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)

@@ -7,7 +7,9 @@
 #  4. the Python example against the staged module prints tracks for every frame;
 #  5. cpack's amd64 .deb, extracted (dpkg-deb -x) into a scratch root: its `xfeat version` runs and
 #     its `xfeat track` gives the same tracks;
-#  6. cpack's arm64 .deb from the aarch64 cross build: Architecture arm64, an aarch64 ELF xfeat.
+#  6. cpack's arm64 .deb from the aarch64 cross build: Architecture arm64, an aarch64 ELF xfeat;
+#  7. the source tree as a subproject (add_subdirectory) of a Debug project with its own output
+#     folder: configured only, it leaves the parent's build type, output folder and tests alone.
 #
 #   HOST_BUILD=build CROSS_BUILD=build-aarch64 scripts/test-install.sh   # what .ci/run runs
 #   SKIP_CROSS=1 scripts/test-install.sh                                  # without step 6
@@ -40,7 +42,11 @@ same_tracks() {  # expected actual what
 
 [ -f "$host/CMakeCache.txt" ] ||
   cmake -S . -B "$host" -G Ninja -DCMAKE_BUILD_TYPE=Release -DXFEAT_WERROR="$werror" -DXFEAT_SHARED="$XFEAT_SHARED"
-cmake --build "$host" -j "$jobs"
+# What is installed (CI's `make test` has built everything else already).
+cmake --build "$host" -j "$jobs" --target xfeat xfeat-codegen
+if grep -q "^build python/xfeat_edge" "$host/build.ninja" 2>/dev/null; then  # built with pybind11
+  cmake --build "$host" -j "$jobs" --target xfeat_edge
+fi
 "$host/bin/xfeat" track --source "images:$tum" --out "$work/xfeat.jsonl" --quiet 2>/dev/null
 
 # 1. staging install
@@ -107,7 +113,7 @@ if [ "${SKIP_CROSS:-0}" != 1 ]; then
       -DXFEAT_SHARED="$XFEAT_SHARED" -DCMAKE_TOOLCHAIN_FILE="$root/toolchains/aarch64-linux-gnu.cmake" \
       -DXFEAT_HOST_CODEGEN="$host/bin/xfeat-codegen"
   fi
-  cmake --build "$cross" -j "$jobs"
+  cmake --build "$cross" -j "$jobs" --target xfeat
   (cd "$cross" && cpack -G DEB -B "$work/packages_arm64" > "$work/cpack_arm64.log") ||
     { tail "$work/cpack_arm64.log"; fail "cpack (cross)"; }
   deb=$(ls "$work/packages_arm64"/*_arm64.deb)
@@ -116,4 +122,26 @@ if [ "${SKIP_CROSS:-0}" != 1 ]; then
   file -L "$work/deb_root_arm64/usr/bin/xfeat" | grep -q "ARM aarch64" || fail "$deb: xfeat is not an aarch64 ELF"
   ok "$(basename "$deb"): Architecture arm64, xfeat an aarch64 ELF, Depends: $(dpkg-deb -f "$deb" Depends)"
 fi
+# 7. add_subdirectory: configure a parent project around the tree
+parent="$work/parent"
+mkdir -p "$parent"
+cat > "$parent/CMakeLists.txt" <<CMAKE
+cmake_minimum_required(VERSION 3.25)
+project(parent LANGUAGES C CXX)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY \${CMAKE_BINARY_DIR}/parent_bin)
+add_subdirectory("$root" xfeat-edge)
+add_executable(embed_minimal "$root/firmware_examples/embed_minimal/main.cc")
+target_link_libraries(embed_minimal PRIVATE xfeat::pipeline xfeat::model)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug" OR NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY MATCHES "parent_bin\$")
+  message(FATAL_ERROR "xfeat-edge changed the parent's build type or output folder")
+endif()
+CMAKE
+cmake -S "$parent" -B "$parent/build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DXFEAT_SHARED="$XFEAT_SHARED" \
+  > "$work/parent_configure.log" || { tail "$work/parent_configure.log"; fail "add_subdirectory configure"; }
+grep -q "^CMAKE_BUILD_TYPE:STRING=Debug" "$parent/build/CMakeCache.txt" || fail "subproject forced the build type"
+[ "$(cd "$parent/build" && ctest -N | grep -c 'Test #')" = 0 ] || fail "subproject added its tests to the parent"
+compile=$(cd "$parent/build" && ninja -t commands embed_minimal | grep -- "-c .*firmware_examples/embed_minimal/main.cc")
+case "$compile" in *-Wshadow*|*-Werror*) fail "subproject's warnings reached the parent's targets: $compile" ;; esac
+ok "add_subdirectory: parent's build type, output folder, warnings and tests untouched"
+
 echo "test-install.sh: all passed in $(($(date +%s) - start)) s"
