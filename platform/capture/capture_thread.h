@@ -1,5 +1,6 @@
 // Runs a FrameSource on its own thread, so capture never waits for the network and the network
-// always sees the newest frame. Frames land in a small ring allocated by start():
+// always sees the newest frame. Frames land in a small ring allocated by start(), written there
+// by the source itself (FrameSource::next_into: a camera frame is converted once, never copied):
 //
 //   one slot being filled by the source, one holding the newest finished frame, and up to
 //   max_held_frames slots the consumer holds between acquire() and release().
