@@ -65,8 +65,9 @@ src="$work/embed_minimal"
 mkdir -p "$src"
 cp firmware_examples/embed_minimal/main.cc firmware_examples/embed_minimal/CMakeLists.txt "$src/"
 cmake -S "$src" -B "$work/embed_build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$stage" \
-  > "$work/embed_configure.log"
-cmake --build "$work/embed_build" > "$work/embed_build.log"
+  > "$work/embed_configure.log" 2>&1 || { tail -20 "$work/embed_configure.log"; fail "find_package(xfeat-edge)"; }
+cmake --build "$work/embed_build" > "$work/embed_build.log" 2>&1 || { tail -20 "$work/embed_build.log"; fail "embed_minimal build"; }
+[ "$(wc -l < "$src/main.cc")" -le 40 ] || fail "embed_minimal/main.cc is over 40 lines"
 "$work/embed_build/embed_minimal" "images:$tum" > "$work/embed_find_package.jsonl" 2> "$work/embed.err"
 cat "$work/embed.err"
 same_tracks "$work/xfeat.jsonl" "$work/embed_find_package.jsonl" "embed_minimal (find_package)"
