@@ -3,6 +3,7 @@
 #  1. cmake --install of the host build into a staging prefix;
 #  2. firmware_examples/embed_minimal, copied out of the source tree, built against the staging
 #     prefix with find_package(xfeat-edge), run on the TUM frames: its tracks equal `xfeat track`'s;
+#     then a program with its own model (xfeat_generate_model, 320x240, the installed xfeat-codegen);
 #  3. the same program built with `pkg-config --cflags --libs xfeat-edge`: the same tracks;
 #  4. the Python example against the staged module prints tracks for every frame;
 #  5. cpack's amd64 .deb, extracted (dpkg-deb -x) into a scratch root: its `xfeat version` runs and
@@ -71,6 +72,44 @@ cmake --build "$work/embed_build" > "$work/embed_build.log" 2>&1 || { tail -20 "
 "$work/embed_build/embed_minimal" "images:$tum" > "$work/embed_find_package.jsonl" 2> "$work/embed.err"
 cat "$work/embed.err"
 same_tracks "$work/xfeat.jsonl" "$work/embed_find_package.jsonl" "embed_minimal (find_package)"
+
+# 2b. a model of the program's own frame size, made by the installed xfeat-codegen
+gen="$work/own_model"
+mkdir -p "$gen"
+cat > "$gen/CMakeLists.txt" <<CMAKE
+cmake_minimum_required(VERSION 3.25)
+project(own_model LANGUAGES CXX)
+find_package(xfeat-edge REQUIRED)
+xfeat_generate_model(TARGET my_model FRAME_SIZE 320x240 ISA generic WEIGHTS "$XFEAT_SHARED/weights/xfeat.pt")
+add_executable(own_model main.cc)
+target_link_libraries(own_model PRIVATE my_model xfeat::runtime)
+CMAKE
+cat > "$gen/main.cc" <<'CC'
+#include <cstdio>
+#include <vector>
+
+#include "xfeat/extractor.h"
+#include "xfeat_model.h"
+
+int main() {
+  const xfeat::GraphDesc& graph = xfeat::model::default_graph();
+  alignas(xfeat::model::kArenaAlignment) static uint8_t arena[xfeat::model::kDefaultArenaBytes];
+  xfeat::Extractor extractor(graph, arena, sizeof arena);
+  if (!extractor.initialization_status()) return std::puts(extractor.initialization_status().message()), 1;
+  std::vector<uint8_t> frame(static_cast<size_t>(graph.frame_w) * graph.frame_h);
+  for (size_t i = 0; i < frame.size(); ++i) frame[i] = static_cast<uint8_t>((i * 2654435761u) >> 24);
+  xfeat::Features features;
+  const xfeat::Status s = extractor.extract(frame.data(), graph.frame_w, features);
+  std::printf("%dx%d %s: %d keypoints\n", graph.frame_w, graph.frame_h, s.message(), features.count);
+  return s && features.count > 0 ? 0 : 1;
+}
+CC
+cmake -S "$gen" -B "$gen/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$stage" \
+  > "$work/own_model_configure.log" 2>&1 || { tail -20 "$work/own_model_configure.log"; fail "xfeat_generate_model configure"; }
+cmake --build "$gen/build" -j "$jobs" > "$work/own_model_build.log" 2>&1 ||
+  { tail -20 "$work/own_model_build.log"; fail "xfeat_generate_model build"; }
+"$gen/build/own_model" | grep -q "^320x240 ok" || fail "the generated 320x240 model does not run"
+ok "xfeat_generate_model: a 320x240 model from the installed xfeat-codegen, on the caller's arena"
 
 # 3. pkg-config
 export PKG_CONFIG_PATH="$(dirname "$pc")"
