@@ -122,7 +122,7 @@ unset PKG_CONFIG_PATH
 # 4. the Python example against the staged module
 module=$(find "$stage" -name 'xfeat_edge*.so' | head -1)
 if [ -n "$module" ]; then
-  frames=$(ls "$tum" | wc -l)
+  frames=$(wc -l < "$work/xfeat.jsonl")  # frames xfeat track read; the first has no tracks
   PYTHONPATH="$(dirname "$module")" /usr/bin/python3 firmware_examples/embed_minimal/embed_minimal.py "images:$tum" \
     > "$work/embed_python.txt"
   seen=$(awk '{print $1}' "$work/embed_python.txt" | sort -u | wc -l)
