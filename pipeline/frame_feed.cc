@@ -1,7 +1,7 @@
 #include "pipeline/frame_feed.h"
 
 #include "platform/capture/frame_source_uri.h"
-#include "platform/capture/open_frame_source.h"
+#include "xfeat/open_frame_source.h"
 
 namespace xfeat {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "platform/capture/capture_thread.h"
-#include "platform/capture/frame_source.h"
-#include "runtime/status.h"
+#include "xfeat/frame_source.h"
+#include "xfeat/status.h"
 
 namespace xfeat {
 

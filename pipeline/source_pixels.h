@@ -1,8 +1,8 @@
 // Tracks come out of the graph in its frame's pixels; streams report them in the source's.
 #pragma once
 
-#include "platform/capture/frame_fit.h"
-#include "runtime/track/track_frame.h"
+#include "xfeat/frame_fit.h"
+#include "xfeat/track_frame.h"
 
 namespace xfeat {
 
