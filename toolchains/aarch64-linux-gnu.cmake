@@ -21,4 +21,7 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)   # header-only packages (GoogleTest
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 
 # Cortex-A53 is what we tune for; qemu's default "max" CPU would advertise extensions it lacks.
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64;-cpu;cortex-a53;-L;/usr/aarch64-linux-gnu)
+# LD_LIBRARY_PATH=/lib (qemu maps it to the -L prefix) makes the cross ld.so load the cross libc
+# beside it: its default multiarch path would otherwise find /lib/aarch64-linux-gnu's libc6:arm64
+# (installed for libpng/libjpeg), a different glibc build, and threads and fork then hang.
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64;-cpu;cortex-a53;-L;/usr/aarch64-linux-gnu;-E;LD_LIBRARY_PATH=/lib)
