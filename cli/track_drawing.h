@@ -31,7 +31,7 @@ class TrackDrawing {
 
   int w_ = 0, h_ = 0;
   std::vector<uint8_t> rgb_;
-  std::unordered_map<uint32_t, Trail> trails_;  // debugging output: allocation here is fine
+  std::unordered_map<TrackId, Trail> trails_;   // debugging output: allocation here is fine
 };
 
 }  // namespace xfeat::cli

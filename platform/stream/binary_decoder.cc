@@ -46,11 +46,15 @@ Status decode_binary(const uint8_t* data, size_t n, TrackFrame* out, size_t* fra
                               kBinaryHeaderBytes));
   }
   const uint16_t version = load_u16_le(data + kBinaryOffsetVersion);
-  if (version != kBinaryVersion) {
+  if (version != kBinaryVersion && version != kBinaryVersion1) {
     return fail(BinaryDecodeError::kBadVersion, error,
-                Status::error("binary stream: unsupported version %u (this reader knows %u)",
-                              version, kBinaryVersion));
+                Status::error("binary stream: unsupported version %u (this reader knows %u and %u)",
+                              version, kBinaryVersion1, kBinaryVersion));
   }
+  // Version 1 records are version 2's with a 4-byte id: the fields after it move by 4.
+  const size_t id_bytes = version == kBinaryVersion1 ? kBinaryRecordIdBytesV1 : kBinaryRecordIdBytes;
+  const size_t shift = kBinaryRecordIdBytes - id_bytes;
+  const size_t record_bytes = kBinaryRecordBytes - shift;
   const uint64_t frame_index = load_u64_le(data + kBinaryOffsetFrame);
   const uint32_t count = load_u32_le(data + kBinaryOffsetCount);
   if (count > kBinaryMaxRecords) {
@@ -59,7 +63,7 @@ Status decode_binary(const uint8_t* data, size_t n, TrackFrame* out, size_t* fra
                               static_cast<unsigned long long>(frame_index), count,
                               kBinaryMaxRecords));
   }
-  const size_t total = binary_frame_bytes(count);
+  const size_t total = binary_frame_bytes(count, record_bytes);
   if (n < total) {
     return fail(BinaryDecodeError::kTruncated, error,
                 Status::error("binary stream: frame %llu truncated (%zu of %zu bytes)",
@@ -93,15 +97,17 @@ Status decode_binary(const uint8_t* data, size_t n, TrackFrame* out, size_t* fra
         out->has_homography ? load_f64_le(data + kBinaryOffsetHomography + 8 * i) : 0.0;
   }
   const uint8_t* record = data + kBinaryHeaderBytes;
-  for (uint32_t i = 0; i < count; ++i, record += kBinaryRecordBytes) {
+  for (uint32_t i = 0; i < count; ++i, record += record_bytes) {
     TrackedPoint& p = out->points[i];
-    p.track_id = load_u32_le(record + 0);
-    p.x = load_f32_le(record + 4);
-    p.y = load_f32_le(record + 8);
-    p.prev_x = load_f32_le(record + 12);
-    p.prev_y = load_f32_le(record + 16);
-    p.age = static_cast<int32_t>(load_u32_le(record + 20));
-    const uint32_t record_flags = load_u32_le(record + 24);
+    p.track_id = id_bytes == kBinaryRecordIdBytes ? load_u64_le(record + kBinaryRecordOffsetId)
+                                                  : load_u32_le(record + kBinaryRecordOffsetId);
+    const uint8_t* fields = record - shift;  // x onwards, at version 2's offsets
+    p.x = load_f32_le(fields + kBinaryRecordOffsetX);
+    p.y = load_f32_le(fields + kBinaryRecordOffsetX + 4);
+    p.prev_x = load_f32_le(fields + kBinaryRecordOffsetX + 8);
+    p.prev_y = load_f32_le(fields + kBinaryRecordOffsetX + 12);
+    p.age = static_cast<int32_t>(load_u32_le(fields + kBinaryRecordOffsetAge));
+    const uint32_t record_flags = load_u32_le(fields + kBinaryRecordOffsetFlags);
     p.inlier = (record_flags & kBinaryRecordFlagInlier) != 0;
     p.confidence = out->has_confidence ? binary_confidence(record_flags) : 0.0f;
   }

@@ -51,13 +51,13 @@ Status encode_binary(const TrackFrame& frame, uint8_t* buf, size_t cap, size_t* 
   uint8_t* record = buf + kBinaryHeaderBytes;
   for (size_t i = 0; i < count; ++i, record += kBinaryRecordBytes) {
     const TrackedPoint& p = frame.points[i];
-    store_u32_le(record + 0, p.track_id);
-    store_f32_le(record + 4, p.x);
-    store_f32_le(record + 8, p.y);
-    store_f32_le(record + 12, p.prev_x);
-    store_f32_le(record + 16, p.prev_y);
-    store_u32_le(record + 20, static_cast<uint32_t>(p.age));
-    store_u32_le(record + 24, (p.inlier ? kBinaryRecordFlagInlier : 0) |
+    store_u64_le(record + kBinaryRecordOffsetId, p.track_id);
+    store_f32_le(record + kBinaryRecordOffsetX, p.x);
+    store_f32_le(record + kBinaryRecordOffsetX + 4, p.y);
+    store_f32_le(record + kBinaryRecordOffsetX + 8, p.prev_x);
+    store_f32_le(record + kBinaryRecordOffsetX + 12, p.prev_y);
+    store_u32_le(record + kBinaryRecordOffsetAge, static_cast<uint32_t>(p.age));
+    store_u32_le(record + kBinaryRecordOffsetFlags, (p.inlier ? kBinaryRecordFlagInlier : 0) |
                                   (frame.has_confidence ? binary_confidence_bits(p.confidence) : 0));
   }
   store_u32_le(record, crc32(buf, static_cast<size_t>(record - buf)));

@@ -12,13 +12,16 @@ namespace xfeat::stream {
 
 // "XFMS" = XFeat Match Stream; a reader resynchronises on it.
 constexpr uint8_t kBinaryMagic[4] = {'X', 'F', 'M', 'S'};
-constexpr uint16_t kBinaryVersion = 1;
+// Version 2 widened track_id to 64 bits (records of 32 bytes instead of 28); readers also read
+// version 1, whose records are the same with a 32-bit id.
+constexpr uint16_t kBinaryVersion = 2;
+constexpr uint16_t kBinaryVersion1 = 1;
 constexpr uint16_t kBinaryFlagHomography = 1u << 0;  // header flags
 constexpr uint16_t kBinaryFlagConfidence = 1u << 1;  // records carry a confidence (XFeat* tracking)
 constexpr uint32_t kBinaryRecordFlagInlier = 1u << 0;  // record flags
 // With kBinaryFlagConfidence, record flag bits 16-31 hold round(confidence * 65535), confidence in
-// [0, 1]: within 7.7e-6 of the float. Version-1 readers ignore these bits, so they still read the
-// stream; they are 0 without the header flag.
+// [0, 1]: within 7.7e-6 of the float. Readers that predate the flag ignore these bits, so they
+// still read the stream; they are 0 without the header flag.
 constexpr int kBinaryConfidenceShift = 16;
 constexpr float kBinaryConfidenceScale = 65535.0f;
 
@@ -36,14 +39,22 @@ constexpr size_t kBinaryOffsetLatencyMs = 24;    // f32
 constexpr size_t kBinaryOffsetCount = 28;        // u32
 constexpr size_t kBinaryOffsetHomography = 32;   // 9 x f64, row-major
 constexpr size_t kBinaryHeaderBytes = 104;
-constexpr size_t kBinaryRecordBytes = 28;        // u32 id, 4 x f32, i32 age, u32 flags
+constexpr size_t kBinaryRecordBytes = 32;        // u64 id, 4 x f32, i32 age, u32 flags
 constexpr size_t kBinaryCrcBytes = 4;            // trailing CRC-32 of everything before it
+
+// Byte offsets inside a record. Version 1 had a u32 id: its other fields sit 4 bytes earlier.
+constexpr size_t kBinaryRecordOffsetId = 0;      // u64 (version 1: u32)
+constexpr size_t kBinaryRecordOffsetX = 8;       // f32, then y, prev_x, prev_y
+constexpr size_t kBinaryRecordOffsetAge = 24;    // i32
+constexpr size_t kBinaryRecordOffsetFlags = 28;  // u32
+constexpr size_t kBinaryRecordIdBytes = 8;
+constexpr size_t kBinaryRecordIdBytesV1 = 4;
 
 // Refuses counts above this, so a corrupted count cannot make a reader wait for gigabytes.
 constexpr uint32_t kBinaryMaxRecords = 1u << 20;
 
-constexpr size_t binary_frame_bytes(size_t count) {
-  return kBinaryHeaderBytes + count * kBinaryRecordBytes + kBinaryCrcBytes;
+constexpr size_t binary_frame_bytes(size_t count, size_t record_bytes = kBinaryRecordBytes) {
+  return kBinaryHeaderBytes + count * record_bytes + kBinaryCrcBytes;
 }
 
 // Writes `frame` into buf[0, cap); *size receives the frame's length. Fails, writing nothing

@@ -22,7 +22,7 @@ struct JsonlOptions {
 
 // Upper bounds used to size buffers: any frame of `capacity` points fits in
 // jsonl_max_bytes(capacity) (line, '\n' and the terminating NUL included). A track takes at most
-// 87 bytes ('[', id 10, 4 numbers of 14 and their commas, age 11, ",1]", ',') and its confidence
+// 97 bytes ('[', id 20, 4 numbers of 14 and their commas, age 11, ",1]", ',') and its confidence
 // 15 (a number and a comma).
 constexpr size_t kJsonlHeaderMaxBytes = 512;
 constexpr size_t kJsonlTrackMaxBytes = 112;

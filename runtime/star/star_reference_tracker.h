@@ -49,7 +49,7 @@ class StarReferenceTracker {
   // set_reference().
   Status update(const DenseFeatures& current, TrackFrame* out);
 
-  uint32_t next_track_id() const { return tracker_.next_track_id(); }
+  TrackId next_track_id() const { return tracker_.next_track_id(); }
   // Mutual nearest neighbours of the last update(), before the confidence filter.
   int coarse_matches() const { return matcher_.coarse_matches(); }
 

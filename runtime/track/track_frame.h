@@ -7,11 +7,16 @@
 
 namespace xfeat {
 
+// A track's identity. 64 bits so that a tracker running for years never runs out: at 4096 new
+// tracks per frame and 30 FPS, 2^64 ids last 4.7 million years (32 bits lasted 9.8 days at the
+// default settings).
+using TrackId = uint64_t;
+
 struct TrackedPoint {
-  uint32_t track_id;     // persistent across frames, never reused
+  TrackId track_id;      // persistent across frames, never reused
   float x, y;            // position in this frame, source-frame pixels
   float prev_x, prev_y;  // matched position in the previous (or reference) frame
-  int32_t age;           // frames this track has been matched in a row (1 = new match)
+  int32_t age;           // frames this track has been matched in a row (1 = new match; saturates)
   bool inlier;           // passed geometric verification (true when verification is off)
   float confidence = 0;  // XFeat* tracking: the match's refinement confidence; see has_confidence
 };

@@ -33,6 +33,7 @@ Tracker::Tracker(const TrackerOptions& options)
   anchor_ages_.resize(cap);
   next_ids_.resize(cap);
   next_ages_.resize(cap);
+  next_track_id_ = options_.first_track_id;
 }
 
 Status Tracker::check_features(const Features& f, const char* what) const {
@@ -196,10 +197,7 @@ Status Tracker::update_with_matches(const ReferenceMatch* matches, int n, TrackF
 }
 
 Status Tracker::assign_tracks(int n, int current_count, TrackFrame* out) {
-  // Every match may start a track: check the id space before changing any state.
-  if (static_cast<uint64_t>(next_track_id_) + static_cast<uint64_t>(n) > kNoTrackId) {
-    return Status::error("Tracker::update: track ids exhausted (%u handed out)", next_track_id_);
-  }
+  // No check of the id space: 64-bit ids do not run out (track_frame.h).
   if (Status s = verify(n, out); !s) return s;
 
   // Ids and ages. Previous-frame mode: the current keypoints inherit them (next_*), then become
@@ -210,9 +208,10 @@ Status Tracker::assign_tracks(int n, int current_count, TrackFrame* out) {
   std::fill_n(next_ages_.begin(), targets, 0);
   for (int k = 0; k < n; ++k) {
     const Match& m = matches_.pairs[k];
-    uint32_t id = anchor_ids_[m.i0];
+    TrackId id = anchor_ids_[m.i0];
     if (id == kNoTrackId) id = next_track_id_++;
-    const int32_t age = anchor_ages_[m.i0] + 1;
+    // Saturates rather than overflows: a reference point seen for 2.3 years at 30 FPS.
+    const int32_t age = anchor_ages_[m.i0] + (anchor_ages_[m.i0] < kMaxAge ? 1 : 0);
     const int target = reference_mode ? m.i0 : m.i1;
     next_ids_[target] = id;
     next_ages_[target] = age;

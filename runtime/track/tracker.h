@@ -2,9 +2,9 @@
 //
 // Previous-frame mode: each frame's features are matched (MnnMatcher) to the previous frame's. A
 // track id follows a keypoint along its matches, with an age in frames (1 on its first match);
-// an unmatched keypoint starts a new track, whose id is drawn from a monotonic uint32 counter
-// when the track is first matched (and so first reported): ids are never reused, and a point
-// that is lost and found again gets a new id.
+// an unmatched keypoint starts a new track, whose id is drawn from a monotonic 64-bit counter
+// (TrackId) when the track is first matched (and so first reported): ids are never reused, and a
+// point that is lost and found again gets a new id.
 //
 // Reference-frame mode, as in the published real-time demo (realtime_demo.py): every frame is
 // matched to one reference frame (the first frame, or set_reference()), the homography
@@ -65,6 +65,8 @@ struct TrackerOptions {
   // inliers, as the demo does (fewer are mostly wrong matches on a weak frame).
   int min_matches_for_homography = 11;
   int min_inliers_for_homography = 50;
+  // The first id handed out. Only tests change it, to start the counter near a limit (2^32).
+  TrackId first_track_id = 0;
 
   // The published real-time demo's settings: reference frame, min_cossim 0.82, RANSAC
   // homography at 4 px, 700 iterations, confidence 0.995.
@@ -73,7 +75,8 @@ struct TrackerOptions {
 
 class Tracker {
  public:
-  static constexpr uint32_t kNoTrackId = std::numeric_limits<uint32_t>::max();
+  static constexpr TrackId kNoTrackId = std::numeric_limits<TrackId>::max();
+  static constexpr int32_t kMaxAge = std::numeric_limits<int32_t>::max();  // ages saturate here
 
   explicit Tracker(const TrackerOptions& options = TrackerOptions());
   const TrackerOptions& options() const { return options_; }
@@ -105,8 +108,9 @@ class Tracker {
   // Forgets the previous (reference) frame: the next update() starts afresh. Ids stay unique.
   void reset() { anchor_count_ = -1; }
 
-  // The id the next new track will get (ids handed out so far: 0 .. next_track_id() - 1).
-  uint32_t next_track_id() const { return next_track_id_; }
+  // The id the next new track will get (ids handed out so far: first_track_id ..
+  // next_track_id() - 1).
+  TrackId next_track_id() const { return next_track_id_; }
 
  private:
   Status check_features(const Features& f, const char* what) const;
@@ -132,12 +136,12 @@ class Tracker {
   bool anchor_has_descriptors_ = false;    // false after set_reference_points()
   std::vector<float> anchor_xy_;           // [capacity][2]
   std::vector<float> anchor_descriptors_;  // [capacity][64]
-  std::vector<uint32_t> anchor_ids_;       // [capacity] kNoTrackId until first matched
+  std::vector<TrackId> anchor_ids_;        // [capacity] kNoTrackId until first matched
   std::vector<int32_t> anchor_ages_;       // [capacity] consecutive frames matched, 0 = none
-  std::vector<uint32_t> next_ids_;         // [capacity] this frame's, swapped into the anchor
+  std::vector<TrackId> next_ids_;          // [capacity] this frame's, swapped into the anchor
   std::vector<int32_t> next_ages_;
 
-  uint32_t next_track_id_ = 0;
+  TrackId next_track_id_ = 0;
   uint64_t frame_index_ = 0;
 };
 

@@ -81,7 +81,7 @@ inline bool decode_binary_stream(const std::string& bytes, std::vector<StreamFra
 
 // Mean number of frames a track id appears in (the CLI summary's "mean track length").
 inline double mean_track_length(const std::vector<StreamFrame>& frames) {
-  std::map<uint32_t, int> seen;
+  std::map<TrackId, int> seen;
   size_t total = 0;
   for (const StreamFrame& f : frames) {
     for (const TrackedPoint& p : f.tracks) ++seen[p.track_id];

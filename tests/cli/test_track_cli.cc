@@ -94,9 +94,9 @@ TEST(TrackCli, TumStreamKeepsTheTrackerInvariants) {
     float x, y;
     int32_t age;
   };
-  std::map<uint32_t, Last> previous;  // ids of frame k - 1
-  std::set<uint32_t> ever;            // ids of frames before k
-  uint32_t max_id = 0;
+  std::map<TrackId, Last> previous;  // ids of frame k - 1
+  std::set<TrackId> ever;            // ids of frames before k
+  TrackId max_id = 0;
   int continued = 0, started = 0, non_inliers = 0;
   for (size_t k = 0; k < run.frames.size(); ++k) {
     const StreamFrame& f = run.frames[k];
@@ -106,8 +106,8 @@ TEST(TrackCli, TumStreamKeepsTheTrackerInvariants) {
       EXPECT_GT(f.t_capture_us, run.frames[k - 1].t_capture_us) << "frame " << k;
       EXPECT_GT(f.tracks.size(), 500u) << "frame " << k << " is barely tracked";
     }
-    std::map<uint32_t, Last> current;
-    uint32_t frame_max_id = max_id;
+    std::map<TrackId, Last> current;
+    TrackId frame_max_id = max_id;
     for (const TrackedPoint& p : f.tracks) {
       SCOPED_TRACE("frame " + std::to_string(k) + ", track " + std::to_string(p.track_id));
       ASSERT_TRUE(current.emplace(p.track_id, Last{p.x, p.y, p.age}).second) << "id twice in one frame";
@@ -194,7 +194,7 @@ TEST(TrackCli, ReferenceFrameModeReportsHomographiesAndFixedReferencePoints) {
   };
 
   int with_homography = 0;
-  std::map<uint32_t, std::pair<float, float>> anchor;  // id -> its reference position
+  std::map<TrackId, std::pair<float, float>> anchor;  // id -> its reference position
   for (const StreamFrame& f : run.frames) {
     SCOPED_TRACE("frame " + std::to_string(f.frame));
     with_homography += f.has_homography;

@@ -33,8 +33,8 @@ TEST(TrackCliStar, ReferenceFrameModeStreamsRefinedMatchesWithConfidence) {
   ASSERT_EQ(sparse.frames.size(), star.frames.size());
 
   // The reference's points stay where they are (they are not refined): one position per id.
-  std::map<uint32_t, std::pair<float, float>> reference_of;
-  std::map<uint32_t, int32_t> age_before;  // ids of the frame before
+  std::map<TrackId, std::pair<float, float>> reference_of;
+  std::map<TrackId, int32_t> age_before;  // ids of the frame before
   for (size_t k = 0; k < star.frames.size(); ++k) {
     const StreamFrame& f = star.frames[k];
     SCOPED_TRACE("frame " + std::to_string(k));
@@ -42,7 +42,7 @@ TEST(TrackCliStar, ReferenceFrameModeStreamsRefinedMatchesWithConfidence) {
     EXPECT_GT(f.tracks.size(), 500u) << "semi-dense matching finds thousands on TUM's slow motion";
     EXPECT_TRUE(f.has_confidence) << "XFeat* frames carry a confidence per match";
     size_t inliers = 0;
-    std::map<uint32_t, int32_t> ages;
+    std::map<TrackId, int32_t> ages;
     for (const TrackedPoint& p : f.tracks) {
       SCOPED_TRACE("track " + std::to_string(p.track_id));
       // match_star keeps matches above 0.25, which 3 decimals may round to 0.250.

@@ -90,7 +90,7 @@ TEST(StarReferenceTracker, RefinesTheCurrentEndAndKeepsTheReferencePoints) {
   const float kShiftX = 5.0f, kShiftY = -3.0f;
   const DenseFeatures shifted = scene.frame(kShiftX, kShiftY, visible);
   const double dx = expected_offset(true), dy = expected_offset(false);
-  std::map<uint32_t, std::pair<float, float>> prev_of;  // id -> its reference position
+  std::map<TrackId, std::pair<float, float>> prev_of;  // id -> its reference position
   for (int t = 0; t < 2; ++t) {
     const DenseFeatures& current = t == 0 ? reference : shifted;
     SCOPED_TRACE(t == 0 ? "the reference itself" : "shifted frame");
@@ -115,7 +115,7 @@ TEST(StarReferenceTracker, RefinesTheCurrentEndAndKeepsTheReferencePoints) {
       EXPECT_EQ(it->second, std::make_pair(p.prev_x, p.prev_y)) << "a track keeps its reference point";
     }
   }
-  EXPECT_EQ(tracker.next_track_id(), static_cast<uint32_t>(kPoints));
+  EXPECT_EQ(tracker.next_track_id(), static_cast<TrackId>(kPoints));
   EXPECT_EQ(tracker.coarse_matches(), kPoints - 20);
 }
 

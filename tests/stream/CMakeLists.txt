@@ -12,6 +12,11 @@ xfeat_add_test(test_stream_format
     file_sink_test.cc
   LIBS xfeat_stream
   TIMEOUT 60)
+# The tracker's ids past 32 bits, through both encodings.
+xfeat_add_test(test_stream_track_ids
+  SOURCES track_id_range_test.cc
+  LIBS xfeat_stream xfeat_track
+  TIMEOUT 60)
 xfeat_add_test(test_stream_tcp
   SOURCES tcp_sink_test.cc
   LIBS xfeat_stream Threads::Threads

@@ -1,6 +1,6 @@
-// Binary framing: byte layout as documented (with and without XFeat* confidences), bit-exact round
-// trips (confidences within their 1/65535 quantisation), and detection of corrupted, truncated and
-// foreign frames.
+// Binary framing: byte layout as documented (with and without XFeat* confidences, 64-bit ids),
+// bit-exact round trips (confidences within their 1/65535 quantisation), version-1 frames still
+// read, and detection of corrupted, truncated and foreign frames.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -40,15 +40,15 @@ TEST(Binary, LayoutIsTheDocumentedOne) {
   f.t_capture_us = -2;
   f.latency_ms = 1.5f;  // 0x3FC00000
   f.count = 1;
-  f.points[0] = {0xA1B2C3D4u, 1.0f, 2.0f, -1.0f, 0.5f, 7, true};
+  f.points[0] = {0x11223344A1B2C3D4ull, 1.0f, 2.0f, -1.0f, 0.5f, 7, true};
   f.has_homography = true;
   f.homography[0] = 1.0;  // 0x3FF0000000000000
   const std::vector<uint8_t> b = encode(f);
 
-  ASSERT_EQ(b.size(), 104u + 28u + 4u);
+  ASSERT_EQ(b.size(), 104u + 32u + 4u);
   EXPECT_EQ(std::memcmp(b.data(), "XFMS", 4), 0);
   EXPECT_EQ((std::vector<uint8_t>(b.begin() + 4, b.begin() + 8)),
-            (std::vector<uint8_t>{1, 0, 1, 0}));  // version 1, flags: homography
+            (std::vector<uint8_t>{2, 0, 1, 0}));  // version 2, flags: homography
   EXPECT_EQ((std::vector<uint8_t>(b.begin() + 8, b.begin() + 16)),
             (std::vector<uint8_t>{8, 7, 6, 5, 4, 3, 2, 1}));
   EXPECT_EQ((std::vector<uint8_t>(b.begin() + 16, b.begin() + 24)),
@@ -58,12 +58,13 @@ TEST(Binary, LayoutIsTheDocumentedOne) {
   EXPECT_EQ((std::vector<uint8_t>(b.begin() + 32, b.begin() + 40)),
             (std::vector<uint8_t>{0, 0, 0, 0, 0, 0, 0xF0, 0x3F}));
   const uint8_t* r = b.data() + 104;
-  EXPECT_EQ((std::vector<uint8_t>(r, r + 28)),
-            (std::vector<uint8_t>{0xD4, 0xC3, 0xB2, 0xA1,  0x00, 0x00, 0x80, 0x3F,
-                                  0x00, 0x00, 0x00, 0x40,  0x00, 0x00, 0x80, 0xBF,
-                                  0x00, 0x00, 0x00, 0x3F,  7, 0, 0, 0,  1, 0, 0, 0}));
-  const uint32_t crc = crc32(b.data(), 132);
-  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 132, b.end())),
+  EXPECT_EQ((std::vector<uint8_t>(r, r + 32)),
+            (std::vector<uint8_t>{0xD4, 0xC3, 0xB2, 0xA1,  0x44, 0x33, 0x22, 0x11,
+                                  0x00, 0x00, 0x80, 0x3F,  0x00, 0x00, 0x00, 0x40,
+                                  0x00, 0x00, 0x80, 0xBF,  0x00, 0x00, 0x00, 0x3F,
+                                  7, 0, 0, 0,  1, 0, 0, 0}));
+  const uint32_t crc = crc32(b.data(), 136);
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 136, b.end())),
             (std::vector<uint8_t>{static_cast<uint8_t>(crc), static_cast<uint8_t>(crc >> 8),
                                   static_cast<uint8_t>(crc >> 16),
                                   static_cast<uint8_t>(crc >> 24)}));
@@ -78,9 +79,9 @@ TEST(Binary, ConfidenceSitsInTheRecordFlagsHighBits) {
   f.has_confidence = true;
   const std::vector<uint8_t> b = encode(f);
   EXPECT_EQ((std::vector<uint8_t>(b.begin() + 6, b.begin() + 8)), (std::vector<uint8_t>{2, 0}));
-  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 104 + 24, b.begin() + 104 + 28)),
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 104 + 28, b.begin() + 104 + 32)),
             (std::vector<uint8_t>{1, 0, 0xFF, 0xFF}));  // inlier, 65535
-  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 132 + 24, b.begin() + 132 + 28)),
+  EXPECT_EQ((std::vector<uint8_t>(b.begin() + 136 + 28, b.begin() + 136 + 32)),
             (std::vector<uint8_t>{0, 0, 0x00, 0x80}));  // round(0.5 * 65535) = 32768
   EXPECT_EQ(binary_confidence_bits(2.0f), binary_confidence_bits(1.0f)) << "clamped to [0, 1]";
   EXPECT_EQ(binary_confidence_bits(-1.0f), 0u);
@@ -120,6 +121,38 @@ TEST(Binary, RoundTripsRandomFramesBitExactly) {
         ASSERT_NEAR(back.points[i].confidence, sent.points[i].confidence, 0.5 / 65535 + 1e-7) << "track " << i;
     }
   }
+}
+
+// Streams recorded before the 64-bit ids: docs/stream-format.md's version-1 example, byte for byte.
+TEST(Binary, VersionOneFramesStillDecode) {
+  std::vector<uint8_t> v1 = {'X', 'F', 'M', 'S', 1, 0, 0, 0, 12, 0, 0, 0, 0, 0, 0, 0,
+                             0x48, 0x18, 0x44, 0x3b, 0xeb, 0xa2, 0x04, 0x00,
+                             0x00, 0x00, 0x92, 0x41, 1, 0, 0, 0};
+  v1.resize(104, 0);  // homography: zeros
+  const std::vector<uint8_t> record = {7, 0, 0, 0,  0x00, 0x80, 0xca, 0x42,  0x00, 0x00, 0x5e, 0x42,
+                                       0x00, 0xc0, 0xc9, 0x42,  0x00, 0x80, 0x5c, 0x42,  3, 0, 0, 0,
+                                       1, 0, 0, 0,  0xb9, 0x60, 0x80, 0x1a};  // and the CRC
+  v1.insert(v1.end(), record.begin(), record.end());
+  TrackFrame out(4);
+  size_t size = 0;
+  const Status s = decode_binary(v1.data(), v1.size(), &out, &size);
+  ASSERT_TRUE(s.is_ok()) << s.message();
+  EXPECT_EQ(size, 136u);
+  EXPECT_EQ(out.frame, 12u);
+  EXPECT_EQ(out.t_capture_us, 1305031102175304);
+  EXPECT_EQ(out.latency_ms, 18.25f);
+  ASSERT_EQ(out.count, 1);
+  const TrackedPoint& p = out.points[0];
+  EXPECT_EQ(p.track_id, 7u);
+  EXPECT_EQ(p.x, 101.25f);
+  EXPECT_EQ(p.y, 55.5f);
+  EXPECT_EQ(p.prev_x, 100.875f);
+  EXPECT_EQ(p.prev_y, 55.125f);
+  EXPECT_EQ(p.age, 3);
+  EXPECT_TRUE(p.inlier);
+  EXPECT_FALSE(out.has_homography);
+  // Its length follows the version's 28-byte records: one byte less is truncated.
+  EXPECT_EQ(decode_error(v1, v1.size() - 1), BinaryDecodeError::kTruncated);
 }
 
 TEST(Binary, ConcatenatedFramesDecodeOneAfterAnother) {
@@ -168,13 +201,13 @@ TEST(Binary, FieldsCheckedBeforeTheCrcGiveTheirOwnReason) {
   bad[0] = 'Y';
   EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kBadMagic);
   bad = good;
-  bad[4] = 2;
+  bad[4] = 3;
   EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kBadVersion);
   bad = good;
   bad[31] = 0x7F;  // count of ~2 billion
   EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kBadCount);
   bad = good;
-  bad[28] = 4;  // count 5 -> 4: the frame now looks 28 bytes shorter; its CRC is wrong
+  bad[28] = 4;  // count 5 -> 4: the frame now looks 32 bytes shorter; its CRC is wrong
   EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kBadCrc);
   bad[28] = 6;  // 5 -> 6: looks longer than the bytes available
   EXPECT_EQ(decode_error(bad, bad.size()), BinaryDecodeError::kTruncated);

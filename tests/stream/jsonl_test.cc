@@ -143,7 +143,7 @@ TEST(Jsonl, WorstCaseValuesFitTheDocumentedBound) {
   f.latency_ms = -FLT_MAX;
   f.count = f.capacity();
   for (TrackedPoint& p : f.points) {
-    p = {UINT32_MAX, -FLT_MAX, -999999.9f, -1.17549435e-38f, -FLT_MAX, INT32_MIN, true, -FLT_MAX};
+    p = {UINT64_MAX, -FLT_MAX, -999999.9f, -1.17549435e-38f, -FLT_MAX, INT32_MIN, true, -FLT_MAX};
   }
   f.has_homography = true;
   f.has_confidence = true;
@@ -157,7 +157,7 @@ TEST(Jsonl, WorstCaseValuesFitTheDocumentedBound) {
   ASSERT_TRUE(parse_jsonl(buf.data(), length, &back).is_ok());
   EXPECT_EQ(back.frame, UINT64_MAX);
   EXPECT_EQ(back.t_capture_us, INT64_MIN);
-  EXPECT_EQ(back.points[63].track_id, UINT32_MAX);
+  EXPECT_EQ(back.points[63].track_id, UINT64_MAX);
   EXPECT_EQ(back.points[63].age, INT32_MIN);
   EXPECT_EQ(back.points[63].x, -FLT_MAX);  // beyond 1e9 the shortest exact form is used
   EXPECT_EQ(back.homography[8], -2.2250738585072014e-308);

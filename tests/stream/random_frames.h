@@ -22,7 +22,7 @@ inline void fill_random_frame(uint32_t seed, int count, bool with_homography, Tr
   f->count = count;
   for (int i = 0; i < count; ++i) {
     TrackedPoint& p = f->points[i];
-    p.track_id = static_cast<uint32_t>(rng());
+    p.track_id = (static_cast<TrackId>(rng()) << 32) | rng();  // all 64 bits in use
     p.x = px(rng);
     p.y = px(rng) * 0.75f;
     p.prev_x = p.x + jitter(rng);

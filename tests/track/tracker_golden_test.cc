@@ -68,7 +68,7 @@ TEST(TrackerGolden, TumPairMatchesTheReference) {
     const int i = golden.i32[2 * k], j = golden.i32[2 * k + 1];
     expected.emplace(f0.xy[2 * i], f0.xy[2 * i + 1], f1.xy[2 * j], f1.xy[2 * j + 1]);
   }
-  std::set<uint32_t> ids;
+  std::set<TrackId> ids;
   for (int k = 0; k < out.count; ++k) {
     const TrackedPoint& p = out.points[k];
     got.emplace(p.prev_x, p.prev_y, p.x, p.y);

@@ -64,14 +64,14 @@ TEST(Tracker, TrackIdsFollowPointsAndAreNeverReused) {
 
   struct LastReport {
     int frame = -10;
-    uint32_t id = 0;
+    TrackId id = 0;
     int age = 0;
   };
   std::map<int, LastReport> last;  // scene point -> its latest report
-  std::map<uint32_t, int> owner;   // track id -> scene point
-  std::map<int, std::set<uint32_t>> ids_of_point;
+  std::map<TrackId, int> owner;   // track id -> scene point
+  std::map<int, std::set<TrackId>> ids_of_point;
   PositionIndex previous;
-  uint32_t highest_id_seen = 0;
+  TrackId highest_id_seen = 0;
   bool any_id_seen = false;
 
   for (int t = 0; t < 12; ++t) {
@@ -89,8 +89,8 @@ TEST(Tracker, TrackIdsFollowPointsAndAreNeverReused) {
     for (int p = 0; p < kPoints; ++p) both += visible(p, t) && visible(p, t - 1);
     EXPECT_EQ(out.count, both) << "frame " << t << ": every point seen twice in a row is matched";
 
-    std::set<uint32_t> ids_this_frame;
-    uint32_t highest_before = highest_id_seen;
+    std::set<TrackId> ids_this_frame;
+    TrackId highest_before = highest_id_seen;
     for (int k = 0; k < out.count; ++k) {
       const TrackedPoint& tp = out.points[k];
       const int p = current.at({tp.x, tp.y});
@@ -205,7 +205,7 @@ TEST_F(ReferenceMode, ReportsHomographyAndStableIds) {
   EXPECT_EQ(out.count, 0);
   EXPECT_FALSE(out.has_homography);
 
-  std::map<int, uint32_t> id_of;  // reference point -> id
+  std::map<int, TrackId> id_of;  // reference point -> id
   std::map<int, int> age_of;
   // Points 200..249 are hidden in frames 2 and 3: same id when they come back, age from 1.
   auto seen = [](int p, int t) { return p < 200 || p >= 250 || t < 2 || t > 3; };
@@ -219,7 +219,7 @@ TEST_F(ReferenceMode, ReportsHomographyAndStableIds) {
     int expected = 0;
     for (int p = 0; p < kPoints; ++p) expected += seen(p, t);
     ASSERT_EQ(out.count, expected);
-    std::set<uint32_t> ids;
+    std::set<TrackId> ids;
     for (int k = 0; k < out.count; ++k) {
       const TrackedPoint& tp = out.points[k];
       const int p = current.at({tp.x, tp.y});
@@ -248,7 +248,7 @@ TEST_F(ReferenceMode, ReportsHomographyAndStableIds) {
   }
 
   // A new reference: new ids, above all earlier ones, and the homography is relative to it.
-  uint32_t highest = 0;
+  TrackId highest = 0;
   for (const auto& [p, id] : id_of) highest = std::max(highest, id);
   const Eigen::Matrix3d h1 = motion(3);
   seq.frame(h1, [](int) { return true; }, kDescriptorNoise, &reference, &reference_points);
@@ -283,7 +283,7 @@ TEST_F(ReferenceMode, MatchesMadeElsewhereGetReferenceIdsAgesAndHomography) {
   ASSERT_TRUE(tracker.set_reference_points(reference.count).is_ok());
   EXPECT_FALSE(tracker.update(reference, &out).is_ok()) << "a reference without descriptors cannot match features";
 
-  std::map<int, uint32_t> id_of;  // reference keypoint -> id
+  std::map<int, TrackId> id_of;  // reference keypoint -> id
   for (int t = 1; t < 4; ++t) {
     const Eigen::Matrix3d h = motion(t);
     // Points 250.. are hidden in frame 2: same id when they come back, age from 1.
@@ -294,7 +294,7 @@ TEST_F(ReferenceMode, MatchesMadeElsewhereGetReferenceIdsAgesAndHomography) {
     EXPECT_LT(corner_error(out.homography, h), 0.05) << "frame " << t;
     EXPECT_TRUE(out.has_confidence);
     ASSERT_EQ(out.count, static_cast<int>(matches.size()));
-    std::set<uint32_t> ids;
+    std::set<TrackId> ids;
     for (int k = 0; k < out.count; ++k) {
       const TrackedPoint& p = out.points[k];
       const ReferenceMatch& m = matches[k];  // in the matches' order
@@ -313,7 +313,7 @@ TEST_F(ReferenceMode, MatchesMadeElsewhereGetReferenceIdsAgesAndHomography) {
     }
   }
   EXPECT_EQ(id_of.size(), static_cast<size_t>(kPoints));
-  EXPECT_EQ(tracker.next_track_id(), static_cast<uint32_t>(kPoints));
+  EXPECT_EQ(tracker.next_track_id(), static_cast<TrackId>(kPoints));
 
   // Refused, with no state changed: a point out of range, a point twice, too many matches.
   seq.frame(motion(1), [](int) { return true; }, kDescriptorNoise, &f, &point_of);
@@ -324,7 +324,7 @@ TEST_F(ReferenceMode, MatchesMadeElsewhereGetReferenceIdsAgesAndHomography) {
   EXPECT_FALSE(tracker.update_with_matches(bad.data(), static_cast<int>(bad.size()), &out).is_ok());
   EXPECT_FALSE(tracker.update_with_matches(bad.data(), kCapacity + 1, &out).is_ok());
   EXPECT_FALSE(tracker.set_reference_points(kCapacity + 1).is_ok());
-  EXPECT_EQ(tracker.next_track_id(), static_cast<uint32_t>(kPoints));
+  EXPECT_EQ(tracker.next_track_id(), static_cast<TrackId>(kPoints));
 }
 
 TEST(Tracker, MatchesMadeElsewhereNeedAReferenceFrame) {
@@ -356,7 +356,7 @@ TEST(Tracker, ResetForgetsThePreviousFrameButNotTheIds) {
     ASSERT_TRUE(tracker.update(f, &out).is_ok());
   }
   ASSERT_EQ(out.count, 50);
-  const uint32_t next = tracker.next_track_id();
+  const TrackId next = tracker.next_track_id();
   EXPECT_EQ(next, 50u);
   tracker.reset();
   ASSERT_TRUE(tracker.update(f, &out).is_ok());
