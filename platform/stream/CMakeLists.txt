@@ -14,3 +14,5 @@ add_library(xfeat_stream STATIC
   tcp_sink.cc
   open_sink.cc)
 target_include_directories(xfeat_stream PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(xfeat_stream PUBLIC Threads::Threads)  # the TCP sink's I/O thread

@@ -29,8 +29,9 @@ struct SinkStats {
   uint64_t frames_sent = 0;
   uint64_t frames_dropped = 0;
   uint64_t clients_accepted = 0;
-  uint64_t clients_disconnected = 0;
-  uint64_t clients_rejected = 0;  // turned away because every client slot was taken
+  uint64_t clients_disconnected = 0;  // closed by the peer or by a send error
+  uint64_t clients_evicted = 0;       // disconnected by the sink: fell behind, or made room
+  uint64_t clients_displaced = 0;     // of those: evicted to make room for a new client
   int client_count = 0;           // currently connected: entries of `clients`
   SinkClientStats clients[kMaxSinkClients];
 };
@@ -42,8 +43,8 @@ class MatchSink {
   // Sends one whole frame. Lossy sinks (TCP) return ok when a client drops it; an error means
   // the sink itself failed (a file write error, a closed sink).
   virtual Status write(const uint8_t* bytes, size_t n) = 0;
-  // Moves queued bytes (and accepts waiting clients) without a new frame; never blocks. Call it
-  // when the pipeline is idle so slow clients still get the last frames.
+  // Moves queued bytes without a new frame; never blocks. (The TCP sink moves them on its own
+  // thread and needs no call.)
   virtual Status flush() { return Status::ok(); }
   virtual SinkStats stats() const = 0;
   // Flushes what can be flushed (bounded in time for TCP) and releases the sink; idempotent.

@@ -5,12 +5,14 @@
 
 namespace xfeat::stream {
 
-// Receives one line of text (no trailing newline) per event: client connected or gone, frames
-// too large for a queue. Called on the writing thread; must not block for long.
+// Receives one line of text (no trailing newline) per event: client connected, gone or evicted,
+// frames too large for a queue. Called on the writing thread, and for TCP on the sink's I/O
+// thread: it must be thread-safe and must not block for long.
 using SinkLogFn = void (*)(void* context, const char* message);
 
 struct SinkOptions {
-  // TCP: clients served at once (at most kMaxSinkClients); later ones are refused and logged.
+  // TCP: clients served at once (at most kMaxSinkClients). When every slot is taken, a new client
+  // is still served: the client furthest behind makes room for it (tcp_sink.h).
   int max_clients = 4;
   // TCP: per-client send queue, preallocated at open. Must hold the largest frame (a binary
   // frame of 4096 tracks is 114,796 bytes; a JSONL one up to ~400 KB). A client whose queue
@@ -19,7 +21,11 @@ struct SinkOptions {
   // TCP: SO_SNDBUF per client, 0 = kernel default. Smaller = less latency hidden in the kernel
   // before a slow client starts losing frames.
   int socket_send_buffer_bytes = 0;
-  // TCP: how long close() keeps flushing queued frames to clients that are still reading.
+  // TCP: a client whose queued bytes have not moved for this long is evicted (disconnected,
+  // counted and logged): a connection that never reads cannot hold a slot. <= 0: never.
+  int evict_after_ms = 5000;
+  // TCP: how long close() waits for a client whose queued bytes do not move; clients that keep
+  // reading get their queue flushed (up to 5 s in all).
   int close_linger_ms = 200;
   // Null = one line on stderr per event.
   SinkLogFn log = nullptr;

@@ -6,25 +6,30 @@
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
+#include <sys/eventfd.h>
 #include <sys/socket.h>
 #include <sys/uio.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <new>
+#include <system_error>
 
 #include "platform/stream/sink_log.h"
 
 namespace xfeat::stream {
 namespace {
 
-constexpr int kListenBacklog = 8;
-// Bounds the time one write() spends on a flood of connection attempts.
-constexpr int kMaxAcceptsPerWrite = 8;
+constexpr int kListenBacklog = 64;
+// Bounds one round of the I/O loop under a flood of connection attempts.
+constexpr int kMaxAcceptsPerRound = 16;
+// close() gives clients that keep reading at most this long to receive their queue.
+constexpr int64_t kCloseLimitMs = 5000;
 // Never blocks, never raises SIGPIPE: a gone client shows up as EPIPE/ECONNRESET.
 constexpr int kSendFlags = MSG_NOSIGNAL | MSG_DONTWAIT;
 
@@ -59,7 +64,10 @@ bool would_block(int error) { return error == EAGAIN || error == EWOULDBLOCK; }
 TcpSink::TcpSink(const std::string& uri, const SinkOptions& options)
     : uri_(uri), bound_uri_(uri), options_(options) {}
 
-TcpSink::~TcpSink() { close(); }
+TcpSink::~TcpSink() {
+  close();
+  if (wake_fd_ >= 0) ::close(wake_fd_);
+}
 
 Status TcpSink::open(const std::string& uri, const std::string& host, int port,
                      const SinkOptions& options, std::unique_ptr<TcpSink>* out) {
@@ -145,13 +153,109 @@ Status TcpSink::open(const std::string& uri, const std::string& host, int port,
     sink->clients_[i].queue =
         ByteRing(sink->queue_storage_.get() + i * options.queue_bytes, options.queue_bytes);
   }
+  sink->wake_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  if (sink->wake_fd_ < 0) {
+    return Status::error("match sink '%s': eventfd failed: %s", uri.c_str(), std::strerror(errno));
+  }
+  sink->open_ = true;
+  try {
+    sink->io_thread_ = std::thread(&TcpSink::run, sink.get());
+  } catch (const std::system_error& e) {
+    sink->open_ = false;
+    return Status::error("match sink '%s': cannot start its I/O thread: %s", uri.c_str(), e.what());
+  }
   sink_log(options, "%s: listening", sink->bound_uri_.c_str());
   *out = std::move(sink);
   return Status::ok();
 }
 
+void TcpSink::run() {
+  pollfd fds[2 + kMaxSinkClients];
+  Client* polled[kMaxSinkClients];
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    int64_t now = monotonic_ms();
+    if (closing_ && closing_done(now)) break;
+    nfds_t n = 0;
+    fds[n++] = {wake_fd_, POLLIN, 0};
+    if (!closing_) fds[n++] = {listen_fd_, POLLIN, 0};
+    const nfds_t first_client = n;
+    for (int i = 0; i < options_.max_clients; ++i) {
+      Client& client = clients_[i];
+      if (client.fd < 0) continue;
+      polled[n - first_client] = &client;
+      fds[n++] = {client.fd, static_cast<short>(POLLIN | (client.queue.empty() ? 0 : POLLOUT)), 0};
+    }
+    const int timeout = poll_timeout_ms(now);
+    lock.unlock();
+    const int ready = ::poll(fds, n, timeout);
+    lock.lock();
+    if (ready < 0) continue;  // EINTR; other errors cannot happen with these arguments
+
+    if (fds[0].revents & POLLIN) {
+      uint64_t wakes;
+      if (::read(wake_fd_, &wakes, sizeof wakes) < 0) {
+        // EAGAIN: another round already consumed it
+      }
+    }
+    now = monotonic_ms();
+    // Clients first: a slot freed here is what a new connection gets below.
+    for (nfds_t i = first_client; i < n; ++i) {
+      Client& client = *polled[i - first_client];
+      const short events = fds[i].revents;
+      if (events & POLLIN) discard_input(client);
+      if (client.fd >= 0 && (events & (POLLOUT | POLLERR | POLLHUP))) flush_client(client, now);
+      if (client.fd >= 0 && (events & (POLLERR | POLLHUP)) && client.queue.empty()) {
+        int error = 0;
+        socklen_t size = sizeof error;
+        getsockopt(client.fd, SOL_SOCKET, SO_ERROR, &error, &size);
+        disconnect(client, error);
+      }
+    }
+    if (!closing_ && (fds[1].revents & POLLIN)) accept_pending();
+    if (closing_) {
+      // Clients that have everything, or whose queue stopped moving, are done.
+      for (int i = 0; i < options_.max_clients; ++i) {
+        Client& client = clients_[i];
+        if (client.fd >= 0 && (client.queue.empty() ||
+                               now - client.last_progress_ms >= options_.close_linger_ms)) {
+          close_client(client);
+        }
+      }
+    } else {
+      evict_stalled(now);
+    }
+  }
+  for (int i = 0; i < options_.max_clients; ++i) {
+    if (clients_[i].fd >= 0) close_client(clients_[i]);
+  }
+}
+
+int TcpSink::poll_timeout_ms(int64_t now_ms) const {
+  // Wakes for the next client that could be evicted (or, closing, given up on).
+  const int64_t limit = closing_ ? options_.close_linger_ms : options_.evict_after_ms;
+  if (!closing_ && limit <= 0) return -1;
+  int64_t soonest = closing_ ? close_deadline_ms_ : INT64_MAX;
+  for (int i = 0; i < options_.max_clients; ++i) {
+    const Client& client = clients_[i];
+    if (client.fd >= 0 && !client.queue.empty()) {
+      soonest = std::min(soonest, client.last_progress_ms + std::max<int64_t>(limit, 0));
+    }
+  }
+  if (soonest == INT64_MAX) return -1;
+  return static_cast<int>(std::clamp<int64_t>(soonest - now_ms, 0, INT32_MAX));
+}
+
+bool TcpSink::closing_done(int64_t now_ms) const {
+  if (now_ms >= close_deadline_ms_) return true;
+  for (int i = 0; i < options_.max_clients; ++i) {
+    if (clients_[i].fd >= 0) return false;
+  }
+  return true;
+}
+
 void TcpSink::accept_pending() {
-  for (int attempt = 0; attempt < kMaxAcceptsPerWrite; ++attempt) {
+  for (int attempt = 0; attempt < kMaxAcceptsPerRound; ++attempt) {
     sockaddr_storage addr = {};
     socklen_t addr_size = sizeof addr;
     const int fd = accept4(listen_fd_, reinterpret_cast<sockaddr*>(&addr), &addr_size,
@@ -165,18 +269,7 @@ void TcpSink::accept_pending() {
     }
     char peer[64];
     format_address(addr, peer, sizeof peer);
-
-    Client* slot = nullptr;
-    for (int i = 0; i < options_.max_clients && slot == nullptr; ++i) {
-      if (clients_[i].fd < 0) slot = &clients_[i];
-    }
-    if (slot == nullptr) {
-      ::close(fd);
-      ++totals_.clients_rejected;
-      sink_log(options_, "%s: refused %s: all %d client slots are busy", bound_uri_.c_str(), peer,
-               options_.max_clients);
-      continue;
-    }
+    Client* slot = slot_for_new_client(peer);
     const int one = 1;
     // Each frame is one send: push it out now rather than wait to coalesce (live tracking).
     setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
@@ -188,6 +281,7 @@ void TcpSink::accept_pending() {
     slot->id = next_client_id_++;
     std::memcpy(slot->peer, peer, sizeof slot->peer);
     slot->queue.clear();
+    slot->connected_ms = slot->last_progress_ms = monotonic_ms();
     slot->frames_sent = 0;
     slot->frames_dropped = 0;
     ++totals_.clients_accepted;
@@ -195,7 +289,43 @@ void TcpSink::accept_pending() {
   }
 }
 
-bool TcpSink::flush_client(Client& client) {
+TcpSink::Client* TcpSink::slot_for_new_client(const char* peer) {
+  // A free slot, or the client furthest behind: longest stalled, then most queued, then oldest.
+  const int64_t now = monotonic_ms();
+  Client* victim = nullptr;
+  int64_t victim_stall = 0;
+  for (int i = 0; i < options_.max_clients; ++i) {
+    Client& client = clients_[i];
+    if (client.fd < 0) return &client;
+    const int64_t stall = client.queue.empty() ? -1 : now - client.last_progress_ms;
+    const bool worse =
+        victim == nullptr || stall > victim_stall ||
+        (stall == victim_stall && (client.queue.size() > victim->queue.size() ||
+                                   (client.queue.size() == victim->queue.size() &&
+                                    client.connected_ms < victim->connected_ms)));
+    if (worse) victim = &client, victim_stall = stall;
+  }
+  char why[96];
+  std::snprintf(why, sizeof why, "all %d slots busy: made room for %s", options_.max_clients, peer);
+  evict(*victim, why);
+  ++totals_.clients_displaced;
+  return victim;
+}
+
+void TcpSink::discard_input(Client& client) {
+  // Clients have nothing to say; what they send is read and dropped so it cannot pile up. The
+  // end of their input (or a reset) means they are gone.
+  uint8_t scratch[512];
+  for (int round = 0; round < 8; ++round) {
+    const ssize_t got = ::recv(client.fd, scratch, sizeof scratch, MSG_DONTWAIT);
+    if (got > 0) continue;
+    if (got < 0 && (errno == EINTR || would_block(errno))) return;
+    disconnect(client, got < 0 ? errno : 0);
+    return;
+  }
+}
+
+void TcpSink::flush_client(Client& client, int64_t now_ms) {
   while (!client.queue.empty()) {
     const ByteRing::Pieces pieces = client.queue.pieces();
     iovec parts[2] = {{const_cast<uint8_t*>(pieces.first), pieces.first_size},
@@ -206,51 +336,34 @@ bool TcpSink::flush_client(Client& client) {
     const ssize_t sent = ::sendmsg(client.fd, &message, kSendFlags);
     if (sent > 0) {
       client.queue.consume(static_cast<size_t>(sent));
+      client.last_progress_ms = now_ms;
       continue;
     }
     if (sent < 0 && errno == EINTR) continue;
-    if (sent < 0 && would_block(errno)) return true;
+    if (sent < 0 && would_block(errno)) return;
     disconnect(client, sent < 0 ? errno : EPIPE);
-    return false;
-  }
-  return true;
-}
-
-void TcpSink::send_frame(Client& client, const uint8_t* bytes, size_t n) {
-  // Whole frames only: admit it when the queue could hold all of it, even if the socket then
-  // takes most of it directly. Otherwise a partial send could leave half a frame behind.
-  if (client.queue.free_space() < n) {
-    ++client.frames_dropped;
-    ++totals_.frames_dropped;
-    if (n > client.queue.capacity() && !warned_oversized_frame_) {
-      warned_oversized_frame_ = true;
-      sink_log(options_, "%s: a frame of %zu bytes exceeds the client queue (%zu bytes); raise "
-               "queue_bytes", bound_uri_.c_str(), n, client.queue.capacity());
-    }
     return;
   }
-  size_t done = 0;
-  if (client.queue.empty()) {
-    while (done < n) {
-      const ssize_t sent = ::send(client.fd, bytes + done, n - done, kSendFlags);
-      if (sent > 0) {
-        done += static_cast<size_t>(sent);
-        continue;
-      }
-      if (sent < 0 && errno == EINTR) continue;
-      if (sent < 0 && would_block(errno)) break;
-      disconnect(client, sent < 0 ? errno : EPIPE);
-      return;
-    }
+}
+
+void TcpSink::evict_stalled(int64_t now_ms) {
+  if (options_.evict_after_ms <= 0) return;
+  for (int i = 0; i < options_.max_clients; ++i) {
+    Client& client = clients_[i];
+    if (client.fd < 0 || client.queue.empty()) continue;
+    const int64_t stalled = now_ms - client.last_progress_ms;
+    if (stalled < options_.evict_after_ms) continue;
+    char why[96];
+    std::snprintf(why, sizeof why, "fell behind: %zu bytes queued, none taken for %lld ms",
+                  client.queue.size(), static_cast<long long>(stalled));
+    evict(client, why);
   }
-  client.queue.push(bytes + done, n - done);  // fits: checked above
-  ++client.frames_sent;
-  ++totals_.frames_sent;
 }
 
 void TcpSink::disconnect(Client& client, int error) {
   sink_log(options_, "%s: client %d (%s) disconnected (%s) after %llu frames sent, %llu dropped",
-           bound_uri_.c_str(), client.id, client.peer, std::strerror(error),
+           bound_uri_.c_str(), client.id, client.peer,
+           error != 0 ? std::strerror(error) : "closed by the peer",
            static_cast<unsigned long long>(client.frames_sent),
            static_cast<unsigned long long>(client.frames_dropped));
   ::close(client.fd);
@@ -259,27 +372,72 @@ void TcpSink::disconnect(Client& client, int error) {
   ++totals_.clients_disconnected;
 }
 
+void TcpSink::evict(Client& client, const char* why) {
+  sink_log(options_, "%s: client %d (%s) evicted (%s) after %llu frames sent, %llu dropped",
+           bound_uri_.c_str(), client.id, client.peer, why,
+           static_cast<unsigned long long>(client.frames_sent),
+           static_cast<unsigned long long>(client.frames_dropped));
+  ::close(client.fd);
+  client.fd = -1;
+  client.queue.clear();
+  ++totals_.clients_evicted;
+}
+
+void TcpSink::close_client(Client& client) {
+  if (!client.queue.empty() || client.frames_dropped != 0) {
+    sink_log(options_, "%s: client %d (%s) closed: %llu frames sent, %llu dropped, %zu bytes "
+             "unsent", bound_uri_.c_str(), client.id, client.peer,
+             static_cast<unsigned long long>(client.frames_sent),
+             static_cast<unsigned long long>(client.frames_dropped), client.queue.size());
+  }
+  ::close(client.fd);
+  client.fd = -1;
+  client.queue.clear();
+}
+
+void TcpSink::wake() {
+  const uint64_t one = 1;
+  if (::write(wake_fd_, &one, sizeof one) < 0) {
+    // EAGAIN: the counter is full, so the thread is due to wake anyway
+  }
+}
+
 Status TcpSink::write(const uint8_t* bytes, size_t n) {
-  if (listen_fd_ < 0) return Status::error("match sink '%s': write after close", uri_.c_str());
-  accept_pending();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!open_) return Status::error("match sink '%s': write after close", uri_.c_str());
+  const int64_t now = monotonic_ms();
   for (int i = 0; i < options_.max_clients; ++i) {
     Client& client = clients_[i];
-    if (client.fd >= 0 && flush_client(client)) send_frame(client, bytes, n);
+    if (client.fd < 0) continue;
+    // Whole frames only: a frame that does not fit in what the queue has free is lost whole.
+    if (client.queue.free_space() < n) {
+      ++client.frames_dropped;
+      ++totals_.frames_dropped;
+      if (n > client.queue.capacity() && !warned_oversized_frame_) {
+        warned_oversized_frame_ = true;
+        sink_log(options_, "%s: a frame of %zu bytes exceeds the client queue (%zu bytes); raise "
+                 "queue_bytes", bound_uri_.c_str(), n, client.queue.capacity());
+      }
+      continue;
+    }
+    if (client.queue.empty()) client.last_progress_ms = now;  // its stall clock starts now
+    client.queue.push(bytes, n);
+    ++client.frames_sent;
+    ++totals_.frames_sent;
   }
   ++totals_.frames_written;
+  wake();
   return Status::ok();
 }
 
 Status TcpSink::flush() {
-  if (listen_fd_ < 0) return Status::error("match sink '%s': flush after close", uri_.c_str());
-  accept_pending();
-  for (int i = 0; i < options_.max_clients; ++i) {
-    if (clients_[i].fd >= 0) flush_client(clients_[i]);
-  }
-  return Status::ok();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!open_) return Status::error("match sink '%s': flush after close", uri_.c_str());
+  return Status::ok();  // the I/O thread moves queued bytes as the sockets take them
 }
 
 SinkStats TcpSink::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
   SinkStats s = totals_;
   s.client_count = 0;
   if (!clients_) return s;
@@ -297,44 +455,21 @@ SinkStats TcpSink::stats() const {
 }
 
 Status TcpSink::close() {
-  if (listen_fd_ < 0) return Status::ok();
-  ::close(listen_fd_);
-  listen_fd_ = -1;
-  if (!clients_) return Status::ok();
-
-  // Give clients that are still reading a bounded chance to receive what is queued.
-  const int linger_ms = options_.close_linger_ms > 0 ? options_.close_linger_ms : 0;
-  const int64_t deadline = monotonic_ms() + linger_ms;
-  for (;;) {
-    pollfd waiting[kMaxSinkClients];
-    Client* owners[kMaxSinkClients];
-    nfds_t count = 0;
-    for (int i = 0; i < options_.max_clients; ++i) {
-      if (clients_[i].fd >= 0 && !clients_[i].queue.empty()) {
-        waiting[count] = {clients_[i].fd, POLLOUT, 0};
-        owners[count++] = &clients_[i];
-      }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!open_ && !io_thread_.joinable()) {
+      if (listen_fd_ >= 0) ::close(listen_fd_), listen_fd_ = -1;
+      return Status::ok();
     }
-    const int64_t left = deadline - monotonic_ms();
-    if (count == 0 || left <= 0) break;
-    if (::poll(waiting, count, static_cast<int>(left)) < 0 && errno != EINTR) break;
-    for (nfds_t i = 0; i < count; ++i) {
-      if (waiting[i].revents != 0) flush_client(*owners[i]);
-    }
+    open_ = false;
+    closing_ = true;
+    close_deadline_ms_ = monotonic_ms() + kCloseLimitMs;
   }
-  for (int i = 0; i < options_.max_clients; ++i) {
-    Client& client = clients_[i];
-    if (client.fd < 0) continue;
-    if (!client.queue.empty() || client.frames_dropped != 0) {
-      sink_log(options_, "%s: client %d (%s) closed: %llu frames sent, %llu dropped, %zu bytes "
-               "unsent", bound_uri_.c_str(), client.id, client.peer,
-               static_cast<unsigned long long>(client.frames_sent),
-               static_cast<unsigned long long>(client.frames_dropped), client.queue.size());
-    }
-    ::close(client.fd);
-    client.fd = -1;
-    client.queue.clear();
-  }
+  wake();
+  // The thread flushes what clients still read (close_linger_ms without progress ends a client,
+  // kCloseLimitMs ends them all), then closes them.
+  if (io_thread_.joinable()) io_thread_.join();
+  if (listen_fd_ >= 0) ::close(listen_fd_), listen_fd_ = -1;
   return Status::ok();
 }
 

@@ -20,7 +20,7 @@ xfeat_add_test(test_stream_track_ids
 xfeat_add_test(test_stream_tcp
   SOURCES tcp_sink_test.cc
   LIBS xfeat_stream Threads::Threads
-  TIMEOUT 120)
+  TIMEOUT 300)
 # Its own binary: it replaces the global allocation functions.
 xfeat_add_test(test_stream_no_allocation
   SOURCES no_allocation_test.cc

@@ -1,5 +1,6 @@
 // Streaming must not touch the heap per frame: encoding (both formats) and writing to a file and
-// to a TCP sink with a reading and a stalled client (so sends, queueing and drops all happen).
+// to a TCP sink with a reading and a stalled client (so sends, queueing and drops all happen, on
+// the caller's thread and on the sink's I/O thread).
 // This binary replaces the allocation functions with counting versions
 // (tests/support/allocation_counter.h). Expected count in steady state: 0.
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -77,7 +79,11 @@ TEST(StreamNoAllocation, EncodingAndWritingDoNotAllocatePerFrame) {
   FrameEncoder binary(StreamFormat::kBinary, kCapacity);
   std::unique_ptr<TrackFrame> f(new TrackFrame(kCapacity));
   testing::fill_random_frame(1, kCapacity, true, f.get());
-  // Warm-up: the first write accepts both clients (and logs them).
+  // Warm-up: both clients accepted (on the sink's I/O thread, which is counted too) and a frame.
+  for (int wait_ms = 0; tcp->stats().clients_accepted < 2 && wait_ms < 10000; ++wait_ms) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_EQ(tcp->stats().clients_accepted, 2u);
   ASSERT_TRUE(binary.encode(*f).is_ok());
   ASSERT_TRUE(tcp->write(binary.data(), binary.size()).is_ok());
 

@@ -1,10 +1,14 @@
 // The TCP sink on 127.0.0.1 (kernel-chosen ports): a stalled client loses frames without slowing
 // the writer while a reading client gets every frame intact; clients that vanish mid-stream are
-// dropped cleanly (no SIGPIPE); late clients start on a frame boundary; extra clients are refused.
-// Each test is bounded: sockets time out after kReceiveTimeout and waits have deadlines.
+// dropped cleanly (no SIGPIPE); late clients start on a frame boundary; a new client gets a slot
+// even when non-reading connections hold them all, at 1 and at 30 FPS; clients that stop reading
+// are evicted; connect/disconnect cycles leave no descriptor behind.
+// Nothing depends on timing: tests wait for events (a client accepted, a frame received) with
+// generous deadlines, so a loaded machine or an emulator only makes them slower.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
+#include <dirent.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -17,6 +21,7 @@
 #include <cstring>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,14 +48,18 @@ void make_frame(uint64_t i, TrackFrame* f) {
   fill_random_frame(static_cast<uint32_t>(i), track_count(i), i % 2 == 0, f);
 }
 
-// Captures the sink's log lines (written on the test's thread).
+// Captures the sink's log lines (written on the sink's I/O thread and the test's).
 struct LogLines {
+  mutable std::mutex mutex;
   std::vector<std::string> lines;
   static void append(void* self, const char* line) {
-    static_cast<LogLines*>(self)->lines.emplace_back(line);
+    LogLines* log = static_cast<LogLines*>(self);
+    std::lock_guard<std::mutex> lock(log->mutex);
+    log->lines.emplace_back(line);
     std::fprintf(stderr, "[sink] %s\n", line);
   }
   int count(const std::string& needle) const {
+    std::lock_guard<std::mutex> lock(mutex);
     int n = 0;
     for (const std::string& l : lines) n += l.find(needle) != std::string::npos;
     return n;
@@ -63,6 +72,8 @@ SinkOptions test_options(LogLines* log) {
   o.queue_bytes = 256 * 1024;
   // Small kernel buffers so a stalled client runs out of room after a few hundred KB, not MBs.
   o.socket_send_buffer_bytes = 64 * 1024;
+  // Stalled clients stay (and lose frames) unless a test is about eviction.
+  o.evict_after_ms = 600 * 1000;
   o.log = &LogLines::append;
   o.log_context = log;
   return o;
@@ -186,6 +197,16 @@ bool wait_for(MatchSink* sink, const std::function<bool()>& ready) {
   return true;
 }
 
+// Waits until the sink has accepted `accepted` connections in all (its own thread accepts them).
+bool wait_for_accepted(const TcpSink& sink, uint64_t accepted) {
+  const auto deadline = Clock::now() + kWaitLimit;
+  while (sink.stats().clients_accepted < accepted) {
+    if (Clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
 TEST(TcpSink, SigpipeIsStillFatalInThisBinary) {
   // If a send raised SIGPIPE, these tests would die instead of passing.
   struct sigaction current;
@@ -208,6 +229,7 @@ TEST(TcpSink, StalledClientLosesFramesWhileReadingClientGetsAll) {
   ASSERT_GE(reading, 0);
   const std::string stalled_peer = local_address(stalled);
   const std::string reading_peer = local_address(reading);
+  ASSERT_TRUE(wait_for_accepted(*sink, 2));
   BinaryReader reader(reading, kFrames);
 
   FrameEncoder encoder(StreamFormat::kBinary, kCapacity);
@@ -279,6 +301,7 @@ TEST(TcpSink, ClientsThatDisconnectMidStreamAreDroppedWithoutError) {
   int resetting = connect_to(sink->port());
   ASSERT_GE(leaving, 0);
   ASSERT_GE(resetting, 0);
+  ASSERT_TRUE(wait_for_accepted(*sink, 2));
   std::atomic<uint64_t> received{0};
   std::atomic<bool> left{false};
   std::string reader_error;
@@ -357,6 +380,7 @@ TEST(TcpSink, LateClientStartsOnAFrameBoundaryAndGetsTheRestOnClose) {
 
   const int late = connect_to(sink->port());
   ASSERT_GE(late, 0);
+  ASSERT_TRUE(wait_for_accepted(*sink, 1));
   BinaryReader reader(late, 40, /*first_frame=*/20);
   for (uint64_t i = 20; i < 60; ++i) write_frame(i);
   EXPECT_TRUE(sink->close().is_ok());  // lingers until the reader has the queued frames
@@ -365,26 +389,178 @@ TEST(TcpSink, LateClientStartsOnAFrameBoundaryAndGetsTheRestOnClose) {
   close(late);
 }
 
-TEST(TcpSink, ClientsBeyondTheLimitAreRefused) {
+TEST(TcpSink, ANewClientBeyondTheLimitTakesTheSlotOfTheOldest) {
   LogLines log;
   SinkOptions options = test_options(&log);
   options.max_clients = 1;
   std::unique_ptr<TcpSink> sink = open_local_sink(options);
   ASSERT_NE(sink, nullptr);
   const int first = connect_to(sink->port());
-  const int second = connect_to(sink->port());
   ASSERT_GE(first, 0);
+  ASSERT_TRUE(wait_for_accepted(*sink, 1));
+  const int second = connect_to(sink->port());
   ASSERT_GE(second, 0);
-  const uint8_t frame[16] = {};
-  ASSERT_TRUE(sink->write(frame, sizeof frame).is_ok());
+  ASSERT_TRUE(wait_for_accepted(*sink, 2));
   const SinkStats stats = sink->stats();
   EXPECT_EQ(stats.client_count, 1);
-  EXPECT_EQ(stats.clients_rejected, 1u);
-  EXPECT_EQ(log.count("refused"), 1);
+  EXPECT_EQ(stats.clients_evicted, 1u);
+  EXPECT_EQ(stats.clients_displaced, 1u);
+  EXPECT_EQ(log.count("client 1 (" + local_address(first) + ") evicted (all 1 slots busy"), 1);
   char byte;
-  EXPECT_EQ(recv(second, &byte, 1, 0), 0) << "the refused client sees the connection closed";
+  EXPECT_EQ(recv(first, &byte, 1, 0), 0) << "the evicted client sees the connection closed";
+  ASSERT_EQ(stats.client_count, 1);
+  EXPECT_EQ(std::string(stats.clients[0].peer), local_address(second));
   close(first);
   close(second);
+}
+
+// Writes one frame every `period` on its own thread until stopped: a live pipeline at some FPS.
+class PacedWriter {
+ public:
+  PacedWriter(TcpSink* sink, std::chrono::milliseconds period) : sink_(sink), period_(period) {
+    thread_ = std::thread([this] { run(); });
+  }
+  ~PacedWriter() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void run() {
+    FrameEncoder encoder(StreamFormat::kBinary, kCapacity);
+    TrackFrame f(kCapacity);
+    for (uint64_t i = 0; !stop_; ++i) {
+      make_frame(i, &f);
+      if (!encoder.encode(f).is_ok() || !sink_->write(encoder.data(), encoder.size()).is_ok()) return;
+      std::this_thread::sleep_for(period_);
+    }
+  }
+  TcpSink* sink_;
+  std::chrono::milliseconds period_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+// Seconds from connect() until the first whole frame arrives (or -1 after kReceiveTimeout).
+double seconds_to_first_frame(int port) {
+  const auto start = Clock::now();
+  const int fd = connect_to(port);
+  if (fd < 0) return -1;
+  std::vector<uint8_t> pending;
+  TrackFrame got(kCapacity);
+  uint8_t chunk[16384];
+  double seconds = -1;
+  for (;;) {
+    const ssize_t n = recv(fd, chunk, sizeof chunk, 0);
+    if (n <= 0) break;
+    pending.insert(pending.end(), chunk, chunk + n);
+    size_t size = 0;
+    BinaryDecodeError why;
+    const Status s = decode_binary(pending.data(), pending.size(), &got, &size, &why);
+    if (why == BinaryDecodeError::kTruncated) continue;
+    if (s) seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    break;
+  }
+  close(fd);
+  return seconds;
+}
+
+// The lock-out of issue 14: as many connections as the limit that never read. A reader arriving
+// later is served within 2 s, at 1 FPS (too slow for the idle ones to fall behind) and at 30 FPS.
+void expect_reader_served_despite_idle_clients(int period_ms) {
+  LogLines log;
+  SinkOptions options = test_options(&log);
+  options.max_clients = 2;
+  std::unique_ptr<TcpSink> sink = open_local_sink(options);
+  ASSERT_NE(sink, nullptr);
+  PacedWriter writer(sink.get(), std::chrono::milliseconds(period_ms));
+  std::vector<int> idle;
+  for (int i = 0; i < options.max_clients; ++i) idle.push_back(connect_to(sink->port()));
+  ASSERT_TRUE(wait_for_accepted(*sink, idle.size()));
+  for (int round = 0; round < 2; ++round) {  // twice: the reader's slot is no one's for good
+    if (round > 0) {  // the slots full of idle connections again
+      idle.push_back(connect_to(sink->port()));
+      ASSERT_TRUE(wait_for_accepted(*sink, idle.size() + 1));
+    }
+    const double seconds = seconds_to_first_frame(sink->port());
+    EXPECT_GE(seconds, 0.0) << "round " << round << ": no frame reached the reader";
+    EXPECT_LT(seconds, 2.0) << "round " << round;
+    std::printf("%d ms per frame, round %d: first frame after %.3f s\n", period_ms, round, seconds);
+  }
+  EXPECT_GE(sink->stats().clients_displaced, 2u);
+  for (int fd : idle) close(fd);
+}
+
+TEST(TcpSink, IdleConnectionsCannotLockOutAReaderAt1Fps) { expect_reader_served_despite_idle_clients(1000); }
+TEST(TcpSink, IdleConnectionsCannotLockOutAReaderAt30Fps) { expect_reader_served_despite_idle_clients(33); }
+
+TEST(TcpSink, AClientThatStopsReadingIsEvicted) {
+  LogLines log;
+  SinkOptions options = test_options(&log);
+  options.evict_after_ms = 300;
+  options.queue_bytes = 64 * 1024;
+  std::unique_ptr<TcpSink> sink = open_local_sink(options);
+  ASSERT_NE(sink, nullptr);
+  const int stalled = connect_to(sink->port(), /*receive_buffer_bytes=*/4096);
+  ASSERT_GE(stalled, 0);
+  ASSERT_TRUE(wait_for_accepted(*sink, 1));
+  // Frames until the kernel's buffers and the queue are full and the bytes stop moving.
+  const std::vector<uint8_t> frame(8192, 0);
+  const auto deadline = Clock::now() + kWaitLimit;
+  while (sink->stats().clients_evicted == 0 && Clock::now() < deadline) {
+    ASSERT_TRUE(sink->write(frame.data(), frame.size()).is_ok());
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const SinkStats stats = sink->stats();
+  EXPECT_EQ(stats.clients_evicted, 1u);
+  EXPECT_EQ(stats.clients_displaced, 0u);
+  EXPECT_EQ(stats.client_count, 0);
+  EXPECT_GT(stats.frames_dropped, 0u) << "it lost frames before it was evicted";
+  EXPECT_EQ(log.count("evicted (fell behind"), 1);
+  close(stalled);
+}
+
+int open_descriptors() {
+  int n = 0;
+  DIR* dir = opendir("/proc/self/fd");
+  if (dir == nullptr) return -1;
+  while (const dirent* entry = readdir(dir)) n += entry->d_name[0] != '.';
+  closedir(dir);
+  return n;
+}
+
+TEST(TcpSink, ConnectDisconnectCyclesLeaveNoDescriptorBehind) {
+  constexpr int kCycles = 1000;
+  LogLines log;
+  SinkOptions options = test_options(&log);
+  options.log = [](void*, const char*) {};  // 2000 lines of nothing new
+  std::unique_ptr<TcpSink> sink = open_local_sink(options);
+  ASSERT_NE(sink, nullptr);
+  PacedWriter writer(sink.get(), std::chrono::milliseconds(5));
+  const int before = open_descriptors();
+  const auto start = Clock::now();
+  for (int i = 0; i < kCycles; ++i) {
+    const int fd = connect_to(sink->port());
+    ASSERT_GE(fd, 0) << "cycle " << i;
+    if (i % 2 == 1) {
+      const linger reset = {1, 0};  // half of them reset instead of closing
+      setsockopt(fd, SOL_SOCKET, SO_LINGER, &reset, sizeof reset);
+    }
+    close(fd);
+  }
+  std::printf("%d cycles took %.2f s\n", kCycles, std::chrono::duration<double>(Clock::now() - start).count());
+  // Every client is seen and gone (closed by the peer, reset, or made room for the next).
+  const auto deadline = Clock::now() + kWaitLimit;
+  auto settled = [&] {
+    const SinkStats s = sink->stats();
+    return s.clients_accepted == kCycles && s.client_count == 0;
+  };
+  while (!settled() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const SinkStats stats = sink->stats();
+  EXPECT_EQ(stats.clients_accepted, uint64_t{kCycles});
+  EXPECT_EQ(stats.client_count, 0);
+  EXPECT_EQ(stats.clients_disconnected + stats.clients_evicted, uint64_t{kCycles});
+  EXPECT_EQ(open_descriptors(), before);
 }
 
 TEST(TcpSink, FrameLargerThanTheQueueIsDroppedAndLoggedOnce) {
@@ -395,6 +571,7 @@ TEST(TcpSink, FrameLargerThanTheQueueIsDroppedAndLoggedOnce) {
   ASSERT_NE(sink, nullptr);
   const int client = connect_to(sink->port());
   ASSERT_GE(client, 0);
+  ASSERT_TRUE(wait_for_accepted(*sink, 1));
   const std::vector<uint8_t> big(5000, 0);
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(sink->write(big.data(), big.size()).is_ok());
   const SinkStats stats = sink->stats();
