@@ -1,10 +1,14 @@
 // `xfeat track`: frames in (image sequence, raw pipe, camera), tracked matches out, continuously.
+#include <signal.h>
+
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "cli/command_line.h"
 #include "cli/commands.h"
+#include "pipeline/stop_signals.h"
 #include "pipeline/track_session.h"
 #include "platform/capture/v4l2_device_list.h"
 
@@ -14,7 +18,8 @@ namespace {
 constexpr char kHelp[] =
     "usage: xfeat track [--source URI] [--out -|FILE|tcp://HOST:PORT] [--format jsonl|bin]\n"
     "                   [--draw DIR] [--reference-frame N [--star]] [--max-frames N] [--top-k N]\n"
-    "                   [--min-cossim C] [--verify none|homography|fundamental] [--quiet]\n"
+    "                   [--min-cossim C] [--verify none|homography|fundamental] [--source-timeout S]\n"
+    "                   [--quiet]\n"
     "\n"
     "Extracts XFeat features from every frame, matches each frame to the previous one (or to a\n"
     "reference frame) and streams the tracked matches (docs/stream-format.md).\n"
@@ -25,7 +30,9 @@ constexpr char kHelp[] =
     "                   libcamera[:INDEX]     a libcamera camera (when built with libcamera)\n"
     "                   default: the first V4L2 camera, if there is one\n"
     "  --out SINK       - (stdout, default), a file, or tcp://HOST:PORT (a server; several clients may\n"
-    "                   connect; a slow client loses frames, counted, and never stalls tracking)\n"
+    "                   connect; a slow client loses frames, counted, and never stalls tracking; one\n"
+    "                   that stops reading for 5 s is evicted, and a new client beyond the limit of 4\n"
+    "                   takes the slot of the one furthest behind)\n"
     "  --format F       jsonl (default) or bin (binary frames with CRC32)\n"
     "  --draw DIR       write a PNG per frame with track trails into DIR (created if missing)\n"
     "  --reference-frame N   match every frame to frame N and report the homography to it; frames\n"
@@ -40,7 +47,11 @@ constexpr char kHelp[] =
     "  --top-k N        keypoints per frame (default and maximum: the build's capacity)\n"
     "  --min-cossim C   minimum descriptor similarity of a match (default none; 0.82 in reference mode)\n"
     "  --verify G       flag inliers by a RANSAC homography or fundamental matrix (default none)\n"
+    "  --source-timeout S   seconds without a new frame after which the source counts as stalled:\n"
+    "                   an error that ends the run (default 5; raw pipes, cameras)\n"
     "  --quiet          no progress lines on stderr, only the final summary\n"
+    "SIGINT and SIGTERM (Ctrl-C, systemctl stop) stop cleanly: the current frame is finished and\n"
+    "sent, the sink flushed and closed, the summary printed, exit status 0. A second signal kills.\n"
     "Frames of another size are resized to the graph's frame size; coordinates in the stream are\n"
     "in the source frame's pixels.\n";
 
@@ -74,7 +85,8 @@ int track_command(int argc, char** argv) {
   Status s = cl.parse(argc, argv,
                       {{"--source", true}, {"--out", true}, {"--format", true}, {"--draw", true},
                        {"--reference-frame", true}, {"--star", false}, {"--max-frames", true}, {"--top-k", true},
-                       {"--min-cossim", true}, {"--verify", true}, {"--quiet", false}, {"--help", false}});
+                       {"--min-cossim", true}, {"--verify", true}, {"--source-timeout", true}, {"--quiet", false},
+                       {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -90,6 +102,8 @@ int track_command(int argc, char** argv) {
   else if (s && format_name != "jsonl")
     s = Status::error("--format takes jsonl or bin, got '%s'", format_name.c_str());
   if (s && !cl.positionals().empty()) s = Status::error("track takes no positional arguments (see --help)");
+  float source_timeout_s = FrameFeed::kDefaultTimeoutMs / 1000.0f;
+  if (s) s = cl.get_float("--source-timeout", source_timeout_s, 0.001f, 1e6f, &source_timeout_s);
   std::string source_uri = cl.get("--source");
   if (s && source_uri.empty()) {
     std::string camera;
@@ -109,7 +123,10 @@ int track_command(int argc, char** argv) {
   options.reference_frame = reference_frame;
   options.star = cl.has("--star");
   options.max_frames = static_cast<uint64_t>(max_frames);
+  options.source_timeout_ms = static_cast<int>(std::lround(source_timeout_s * 1000.0f));
   TrackSession session;
+  // Before open(): a signal while the first frame is awaited stops cleanly too.
+  const StopSignals signals(&session);
   s = session.open(options);
   if (!s) return fail("track", s);
   const bool quiet = cl.has("--quiet");
@@ -129,15 +146,19 @@ int track_command(int argc, char** argv) {
   }
   const Status closed = session.close();
   if (s && !closed) s = closed;
+  if (signals.received() != 0)
+    std::fprintf(stderr, "xfeat track: stopped by %s\n", signals.received() == SIGINT ? "SIGINT" : "SIGTERM");
 
   const TrackSummary& sum = session.summary();
   std::fprintf(stderr,
                "xfeat track: %llu frames in %.2f s (%.2f FPS), %.1f tracks/frame, mean track length %.2f frames, "
-               "%llu camera frames dropped; sink %s: %llu frames sent, %llu lost by slow clients\n",
+               "%llu camera frames dropped; sink %s: %llu frames sent, %llu lost by slow clients, %llu clients "
+               "evicted\n",
                static_cast<unsigned long long>(sum.frames), sum.seconds, sum.fps(), sum.tracks_per_frame(),
                sum.mean_track_length(), static_cast<unsigned long long>(sum.camera_dropped), session.sink_name(),
                static_cast<unsigned long long>(sum.sink.frames_sent),
-               static_cast<unsigned long long>(sum.sink.frames_dropped));
+               static_cast<unsigned long long>(sum.sink.frames_dropped),
+               static_cast<unsigned long long>(sum.sink.clients_evicted));
   for (int c = 0; c < sum.sink.client_count; ++c)
     std::fprintf(stderr, "  client %d %s: %llu sent, %llu lost\n", sum.sink.clients[c].id, sum.sink.clients[c].peer,
                  static_cast<unsigned long long>(sum.sink.clients[c].frames_sent),

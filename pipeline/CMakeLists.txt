@@ -5,6 +5,7 @@ add_library(xfeat_pipeline STATIC
   sparse_track_pipeline.cc
   star_track_pipeline.cc
   track_drawing.cc
+  stop_signals.cc
   track_session.cc)
 target_include_directories(xfeat_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(xfeat_pipeline PUBLIC

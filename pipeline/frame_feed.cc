@@ -5,24 +5,28 @@
 
 namespace xfeat {
 namespace {
-constexpr int kTimeoutMs = 5000;  // no frame for this long is an error
+// A camera's own timeout comes first, so its error (naming the device) is the one reported.
+constexpr int kCameraErrorMarginMs = 1000;
 }  // namespace
 
-Status FrameFeed::open(const std::string& uri, int w, int h) {
+Status FrameFeed::open(const std::string& uri, int w, int h, int timeout_ms) {
+  timeout_ms_ = timeout_ms;
   capture::FrameSourceUri parsed;
   Status s = capture::parse_frame_source_uri(uri, &parsed);
   if (s) s = capture::open_frame_source(uri, w, h, &source_);
   live_ = parsed.kind == capture::SourceKind::kV4l2 || parsed.kind == capture::SourceKind::kLibcamera;
   if (!s) return s;
   if (live_) {
-    thread_ = std::make_unique<capture::CaptureThread>(*source_);
+    capture::CaptureThread::Options options;
+    options.source_timeout_ms = timeout_ms;
+    thread_ = std::make_unique<capture::CaptureThread>(*source_, options);
     return thread_->start();
   }
   return source_->start();
 }
 
 Status FrameFeed::next(capture::CapturedFrame* frame) {
-  return live_ ? thread_->acquire(frame, kTimeoutMs) : source_->next(frame, kTimeoutMs);
+  return live_ ? thread_->acquire(frame, timeout_ms_ + kCameraErrorMarginMs) : source_->next(frame, timeout_ms_);
 }
 
 void FrameFeed::release(const capture::CapturedFrame& frame) {

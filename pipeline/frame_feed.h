@@ -15,9 +15,13 @@ namespace xfeat {
 
 class FrameFeed {
  public:
-  // Opens `uri` for frames fitted to w x h and starts it.
-  Status open(const std::string& uri, int w, int h);
-  // The next frame; end_of_stream is set at the end of a file source.
+  static constexpr int kDefaultTimeoutMs = 5000;
+
+  // Opens `uri` for frames fitted to w x h and starts it. No frame for timeout_ms is an error
+  // (the source has stalled).
+  Status open(const std::string& uri, int w, int h, int timeout_ms = kDefaultTimeoutMs);
+  // The next frame; end_of_stream is set at the end of a file source, and once a stop was
+  // requested (platform/capture/wait_interrupt.h).
   Status next(capture::CapturedFrame* frame);
   // Gives a frame from next() back (cameras reuse its slot).
   void release(const capture::CapturedFrame& frame);
@@ -31,6 +35,7 @@ class FrameFeed {
   std::unique_ptr<capture::FrameSource> source_;
   std::unique_ptr<capture::CaptureThread> thread_;
   bool live_ = false;
+  int timeout_ms_ = kDefaultTimeoutMs;
 };
 
 }  // namespace xfeat

@@ -19,7 +19,7 @@ class StarTrackPipeline : public TrackPipeline {
   int frame_width() const override { return extractor_.frame_width(); }
   int frame_height() const override { return extractor_.frame_height(); }
   int capacity() const override { return tracker_.capacity(); }
-  uint32_t track_ids() const override { return tracker_.next_track_id(); }
+  TrackId track_ids() const override { return tracker_.next_track_id(); }
 
   Status track(const image::GrayView& frame, bool is_reference, TrackFrame* out) override {
     Status s = extractor_.extract(frame, &points_);

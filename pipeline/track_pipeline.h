@@ -31,7 +31,7 @@ class TrackPipeline {
   virtual Status track(const image::GrayView& frame, bool is_reference, TrackFrame* out) = 0;
 
   // Track ids handed out so far (the summary's mean track length).
-  virtual uint32_t track_ids() const = 0;
+  virtual TrackId track_ids() const = 0;
 };
 
 std::unique_ptr<TrackPipeline> make_sparse_track_pipeline(const ExtractorOptions& extractor,

@@ -30,7 +30,8 @@ Status TrackSession::open(const TrackSessionOptions& options) {
   if (options_.reference_frame >= 0) options_.tracker.mode = TrackingMode::kReferenceFrame;
   pipeline_ = options_.star ? make_star_track_pipeline()
                             : make_sparse_track_pipeline(options_.extractor, options_.tracker);
-  Status s = feed_.open(options_.source, pipeline_->frame_width(), pipeline_->frame_height());
+  Status s = feed_.open(options_.source, pipeline_->frame_width(), pipeline_->frame_height(),
+                        options_.source_timeout_ms);
   if (s) s = feed_.next(&frame_);
   have_frame_ = static_cast<bool>(s);
   if (s && !options_.draw_dir.empty()) s = make_dir(options_.draw_dir);

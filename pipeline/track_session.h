@@ -39,6 +39,7 @@ struct TrackSessionOptions {
   int reference_frame = -1;           // >= 0: match every frame to this one
   bool star = false;                  // XFeat* semi-dense matches to the reference frame
   uint64_t max_frames = 0;            // 0: until the source ends
+  int source_timeout_ms = FrameFeed::kDefaultTimeoutMs;  // no frame for this long: the source stalled (an error)
 };
 
 // What a tracked frame looks like to an observer, valid during the call only.
@@ -86,8 +87,10 @@ class TrackSession {
   Status step();
   // True at the end of the source, after max_frames, or once a stop was requested.
   bool done() const;
-  // Ends the loop at the next frame boundary; async-signal-safe.
+  // Ends the loop at the next frame boundary; async-signal-safe. A wait for the source's next
+  // frame ends too when capture::interrupt_waits() is also called (pipeline/stop_signals.h does).
   void request_stop() { stop_requested_.store(true, std::memory_order_relaxed); }
+  bool stop_requested() const { return stop_requested_.load(std::memory_order_relaxed); }
   // Stops the source and closes the sink (flushing what it holds); fills summary().
   Status close();
 

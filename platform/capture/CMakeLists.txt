@@ -14,7 +14,8 @@ add_library(xfeat_capture STATIC
   v4l2_format_choice.cc
   v4l2_source.cc
   v4l2_device_list.cc
-  capture_thread.cc)
+  capture_thread.cc
+  wait_interrupt.cc)
 target_include_directories(xfeat_capture PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(xfeat_capture PUBLIC xfeat_platform xfeat_image Threads::Threads)

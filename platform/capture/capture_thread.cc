@@ -4,7 +4,12 @@
 #include <cstring>
 #include <system_error>
 
+#include "platform/capture/wait_interrupt.h"
+
 namespace xfeat::capture {
+namespace {
+constexpr int kInterruptCheckMs = 50;  // how soon acquire() notices a requested stop
+}  // namespace
 
 CaptureThread::CaptureThread(FrameSource& source) : CaptureThread(source, Options{}) {}
 
@@ -113,11 +118,22 @@ Status CaptureThread::acquire(CapturedFrame* out, int timeout_ms) {
     return Status::error("%s: acquire() while holding %d frame(s); release one first", source_.describe(),
                          held_count_);
   }
-  auto has_news = [this] { return ready_slot_ >= 0 || finished_; };
-  if (timeout_ms < 0) {
-    frame_ready_.wait(lock, has_news);
-  } else if (!frame_ready_.wait_for(lock, std::chrono::milliseconds(timeout_ms), has_news)) {
-    return Status::error("%s: no new frame within %d ms (timed out)", source_.describe(), timeout_ms);
+  // A signal handler cannot notify a condition variable, so a requested stop (wait_interrupt.h)
+  // is checked every kInterruptCheckMs.
+  auto has_news = [this] { return ready_slot_ >= 0 || finished_ || waits_interrupted(); };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (!has_news()) {
+    auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(kInterruptCheckMs);
+    if (timeout_ms >= 0 && until > deadline) until = deadline;
+    if (!frame_ready_.wait_until(lock, until, has_news) && timeout_ms >= 0 &&
+        std::chrono::steady_clock::now() >= deadline) {
+      return Status::error("%s: no new frame within %d ms (timed out)", source_.describe(), timeout_ms);
+    }
+  }
+  if (ready_slot_ < 0 && !finished_) {  // interrupted: a requested stop ends the stream
+    *out = CapturedFrame{};
+    out->end_of_stream = true;
+    return Status::ok();
   }
   if (ready_slot_ < 0) {  // finished, and the last frame was taken already
     if (!source_status_) return source_status_;

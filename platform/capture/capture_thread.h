@@ -56,9 +56,9 @@ class CaptureThread {
   Status start();
 
   // The newest frame not handed out before, waiting at most timeout_ms (negative: no limit).
-  // The frame stays valid until release(frame). At the end: ok with end_of_stream set; a source
-  // error is returned as it was reported. Error when max_held_frames are already held, or on
-  // timeout.
+  // The frame stays valid until release(frame). At the end, and when a stop was requested
+  // (wait_interrupt.h): ok with end_of_stream set; a source error is returned as it was reported.
+  // Error when max_held_frames are already held, or on timeout.
   Status acquire(CapturedFrame* out, int timeout_ms);
   void release(const CapturedFrame& frame);
 

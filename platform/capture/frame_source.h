@@ -47,8 +47,10 @@ class FrameSource {
   // nothing open. start() after stop() starts over.
   virtual Status start() = 0;
 
-  // Waits at most timeout_ms (negative: no limit) for the next frame. No heap allocation in
-  // steady state for camera and raw sources (image files are decoded, which allocates).
+  // Waits at most timeout_ms (negative: no limit) for the next frame; a wait that may last
+  // (a raw pipe) ends as end_of_stream once a stop was requested (wait_interrupt.h). No heap
+  // allocation in steady state for camera and raw sources (image files are decoded, which
+  // allocates).
   virtual Status next(CapturedFrame* out, int timeout_ms) = 0;
 
   // Releases everything start() acquired. Safe to call twice or without start().

@@ -11,6 +11,7 @@
 
 #include "platform/capture/monotonic_clock.h"
 #include "platform/capture/source_error.h"
+#include "platform/capture/wait_interrupt.h"
 
 namespace xfeat::capture {
 
@@ -75,8 +76,14 @@ Status RawStreamSource::next(CapturedFrame* out, int timeout_ms) {
       const int64_t left_us = deadline_us - monotonic_us();
       wait_ms = left_us <= 0 ? 0 : static_cast<int>((left_us + 999) / 1000);
     }
-    pollfd p{fd_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, wait_ms);
+    // A requested stop (SIGINT/SIGTERM) ends the wait like the end of the input.
+    pollfd p[2] = {{fd_, POLLIN, 0}, {wait_interrupt_fd(), POLLIN, 0}};
+    const int ready = waits_interrupted() ? 0 : ::poll(p, p[1].fd >= 0 ? 2 : 1, wait_ms);
+    if (waits_interrupted()) {
+      *out = CapturedFrame{};
+      out->end_of_stream = true;
+      return Status::ok();
+    }
     if (ready < 0) {
       if (errno == EINTR) continue;
       return failure_ = source_error(name_.c_str(), "poll failed: %s", std::strerror(errno));
