@@ -10,6 +10,11 @@ xfeat_add_test(test_track_cli SOURCES test_track_cli.cc LIBS xfeat_platform xfea
 target_compile_definitions(test_track_cli PRIVATE XFEAT_CLI_PATH="$<TARGET_FILE:xfeat>")
 add_dependencies(test_track_cli xfeat)
 
+# SIGINT/SIGTERM during `xfeat track` to a file, a pipe and TCP: a clean stop on a whole frame.
+xfeat_add_test(test_track_signals SOURCES test_track_signals.cc LIBS xfeat_stream Threads::Threads)
+target_compile_definitions(test_track_signals PRIVATE XFEAT_CLI_PATH="$<TARGET_FILE:xfeat>")
+add_dependencies(test_track_signals xfeat)
+
 # `xfeat track --star`: XFeat* reference-frame tracking on a few TUM frames (minutes under qemu,
 # so its own ctest entry with its own timeout).
 xfeat_add_test(test_track_cli_star SOURCES test_track_cli_star.cc LIBS xfeat_platform xfeat_stream)

@@ -8,14 +8,6 @@
 // --max-frames or fails before the first frame.
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <fcntl.h>
-#include <netinet/in.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/socket.h>
-#include <sys/time.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,13 +24,12 @@
 
 #include "platform/io/image_file.h"
 #include "platform/io/npy.h"
+#include "tests/cli/child_process.h"
 #include "tests/cli/stream_frames.h"
 #include "tests/cli/track_runs.h"
 #include "tests/support/emulation.h"
 #include "tests/support/run_command.h"
 #include "tests/support/shared_data.h"
-
-extern char** environ;
 
 namespace xfeat {
 namespace {
@@ -58,7 +49,13 @@ using ::xfeat::testing::kTum;
 using ::xfeat::testing::kXfeat;
 using ::xfeat::testing::max_inlier_reprojection;
 using ::xfeat::testing::run_track;
-using Clock = std::chrono::steady_clock;
+using ::xfeat::testing::Clock;
+using ::xfeat::testing::connect_loopback;
+using ::xfeat::testing::free_loopback_port;
+using ::xfeat::testing::local_port;
+using ::xfeat::testing::receive_until_closed;
+using ::xfeat::testing::spawn;
+using ::xfeat::testing::wait_child;
 
 // The TUM sequence has 20 frames. Under emulation (a cross build's tests under qemu, where a frame
 // takes seconds; tests/support/emulation.h) the runs of the sequence stop after its first 4:
@@ -79,7 +76,7 @@ TEST(TrackCli, HelpDescribesEveryOption) {
   const auto r = run_command(kXfeat + " track --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* option : {"--source", "--out", "--format", "--draw", "--reference-frame", "--star",
-                             "--max-frames", "--top-k", "--min-cossim", "--verify", "--quiet"})
+                             "--max-frames", "--top-k", "--min-cossim", "--verify", "--source-timeout", "--quiet"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
@@ -372,82 +369,6 @@ TEST(TrackCli, FailureBeforeTheFirstFrameCreatesNoOutput) {
 // Under emulation a frame takes seconds, not milliseconds: the limit grows with it.
 const auto kChildLimit = std::chrono::seconds(testing::frames_for_run(60, 600));
 
-// A port the kernel had free a moment ago (the caller retries if someone takes it meanwhile).
-int free_loopback_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a = {};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t size = sizeof a;
-  int port = -1;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size) == 0)
-    port = ntohs(a.sin_port);
-  ::close(fd);
-  return port;
-}
-
-// The command in the background, stdin/stdout on /dev/null and stderr into a file.
-pid_t spawn(const std::vector<std::string>& argv, const std::string& stderr_path) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const std::vector<std::string> command = testing::with_emulator(argv);  // qemu in a cross build
-  std::vector<char*> args;
-  for (const std::string& a : command) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-// Exit code of the child, or -1 if a signal ended it; kills it once `deadline` passes
-// (*killed = true). Never waits past the deadline plus the kill.
-int wait_child(pid_t pid, Clock::time_point deadline, bool* killed) {
-  *killed = false;
-  for (;;) {
-    int status = 0;
-    const pid_t done = ::waitpid(pid, &status, WNOHANG);
-    if (done == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (done < 0) return -1;
-    if (Clock::now() > deadline) {
-      *killed = true;
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
-
-// Connects to 127.0.0.1:port; receive_buffer > 0 shrinks the socket's buffer first (a stalled
-// client then backs up sooner). Receives time out, so a reader never blocks forever.
-int connect_loopback(int port, int receive_buffer) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (receive_buffer > 0) ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof receive_buffer);
-  const timeval timeout = {30, 0};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-  sockaddr_in a = {};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(static_cast<uint16_t>(port));
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-int local_port(int fd) {
-  sockaddr_in a = {};
-  socklen_t size = sizeof a;
-  return ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size) == 0 ? ntohs(a.sin_port) : -1;
-}
-
 struct TcpRun {
   int exit_code = -1;
   bool killed = false;
@@ -493,8 +414,8 @@ bool run_tcp_track(const std::string& dir, TcpRun* run) {
       }
       if (fd < 0) return;
       run->reader_port = local_port(fd);
-      char buf[1 << 16];
-      for (ssize_t n; (n = ::recv(fd, buf, sizeof buf, 0)) > 0;) run->received.append(buf, static_cast<size_t>(n));
+      // Until the sink closes the connection at the end of the run, however slow the frames come.
+      receive_until_closed(fd, deadline, [&](const char* bytes, size_t n) { run->received.append(bytes, n); });
       ::close(fd);
     });
     int stalled = -1;
@@ -551,8 +472,22 @@ TEST(TrackCli, TcpReadingClientGetsWholeFramesWhileAStalledOneNeverBlocks) {
               static_cast<unsigned long long>(frames.back().frame));
 }
 
-// DISABLED until cli/track_command.cc reads sink->stats() before sink->close(): close() frees
-// the client slots, so the per-client lines of the summary are never printed today.
+// The summary's per-client line; for a client the sink evicted (it stopped reading for 5 s,
+// likely under emulation), its eviction line, which carries the same counts.
+ClientLine evicted_or_summary_for(const std::string& err, int port) {
+  ClientLine c = summary_for(err, port);
+  if (c.found) return c;
+  const std::regex line("client [0-9]+ \\(127\\.0\\.0\\.1:" + std::to_string(port) +
+                        "\\) evicted \\(.*\\) after ([0-9]+) frames sent, ([0-9]+) dropped");
+  std::smatch m;
+  if (std::regex_search(err, m, line)) {
+    c.found = true;
+    c.sent = std::stoull(m[1]);
+    c.lost = std::stoull(m[2]);
+  }
+  return c;
+}
+
 TEST(TrackCli, TcpSummaryReportsEachClientsLosses) {
   XFEAT_REQUIRE_SHARED(dir, kTum);
   TcpRun run;
@@ -562,7 +497,7 @@ TEST(TrackCli, TcpSummaryReportsEachClientsLosses) {
   std::string error;
   ASSERT_TRUE(parse_jsonl_stream(run.received, &frames, &error)) << error;
   const ClientLine reader = summary_for(run.err, run.reader_port);
-  const ClientLine stalled = summary_for(run.err, run.stalled_port);
+  const ClientLine stalled = evicted_or_summary_for(run.err, run.stalled_port);
   ASSERT_TRUE(reader.found) << "no summary line for the reading client: " << run.err;
   ASSERT_TRUE(stalled.found) << "no summary line for the stalled client: " << run.err;
   EXPECT_EQ(reader.sent, frames.size());
