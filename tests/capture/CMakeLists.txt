@@ -16,6 +16,11 @@ xfeat_add_test(test_capture
     libcamera_source_test.cc
   LIBS xfeat_capture xfeat_capture_test_support)
 
+# Its own binary: the interrupt it raises is process-wide.
+xfeat_add_test(test_capture_wait_interrupt
+  SOURCES wait_interrupt_test.cc
+  LIBS xfeat_capture xfeat_capture_test_support)
+
 xfeat_add_test(test_capture_no_allocation
   SOURCES capture_no_allocation_test.cc
   LIBS xfeat_capture xfeat_capture_test_support)

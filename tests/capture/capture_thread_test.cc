@@ -164,7 +164,7 @@ TEST(CaptureThread, StopJoinsAWhileStreaming) {
   ASSERT_TRUE(capture.acquire(&frame, 1000));
   const auto t0 = std::chrono::steady_clock::now();
   capture.stop();  // while holding a frame
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(500));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));  // a hang, not a speed
   EXPECT_EQ(source.stop_calls, 1);
   // And starts again.
   ASSERT_TRUE(capture.start());

@@ -19,8 +19,7 @@ xfeat_add_test(test_stream_track_ids
   TIMEOUT 60)
 xfeat_add_test(test_stream_tcp
   SOURCES tcp_sink_test.cc
-  LIBS xfeat_stream Threads::Threads
-  TIMEOUT 300)
+  LIBS xfeat_stream Threads::Threads)
 # Its own binary: it replaces the global allocation functions.
 xfeat_add_test(test_stream_no_allocation
   SOURCES no_allocation_test.cc

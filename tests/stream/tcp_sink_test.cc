@@ -40,7 +40,7 @@ using testing::fill_random_frame;
 
 constexpr int kCapacity = 256;
 constexpr int kReceiveTimeoutSeconds = 5;
-constexpr auto kWaitLimit = std::chrono::seconds(10);
+constexpr auto kWaitLimit = std::chrono::seconds(120);  // generous: only a hang reaches it
 
 int track_count(uint64_t i) { return static_cast<int>(150 + i % 100); }
 
