@@ -25,7 +25,7 @@ void on_stop_signal(int signal) {
 }  // namespace
 
 StopSignals::StopSignals(TrackSession* session) {
-  capture::wait_interrupt_fd();  // created here, never in the handler
+  capture::reset_wait_interrupt();  // a fresh start; creates the eventfd here, never in the handler
   received_signal = 0;
   stopping_session.store(session);
   struct sigaction action = {};

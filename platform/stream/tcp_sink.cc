@@ -361,26 +361,23 @@ void TcpSink::evict_stalled(int64_t now_ms) {
 }
 
 void TcpSink::disconnect(Client& client, int error) {
-  sink_log(options_, "%s: client %d (%s) disconnected (%s) after %llu frames sent, %llu dropped",
-           bound_uri_.c_str(), client.id, client.peer,
-           error != 0 ? std::strerror(error) : "closed by the peer",
-           static_cast<unsigned long long>(client.frames_sent),
-           static_cast<unsigned long long>(client.frames_dropped));
-  ::close(client.fd);
-  client.fd = -1;
-  client.queue.clear();
+  drop(client, "disconnected", error != 0 ? std::strerror(error) : "closed by the peer");
   ++totals_.clients_disconnected;
 }
 
 void TcpSink::evict(Client& client, const char* why) {
-  sink_log(options_, "%s: client %d (%s) evicted (%s) after %llu frames sent, %llu dropped",
-           bound_uri_.c_str(), client.id, client.peer, why,
+  drop(client, "evicted", why);
+  ++totals_.clients_evicted;
+}
+
+void TcpSink::drop(Client& client, const char* event, const char* why) {
+  sink_log(options_, "%s: client %d (%s) %s (%s) after %llu frames sent, %llu dropped",
+           bound_uri_.c_str(), client.id, client.peer, event, why,
            static_cast<unsigned long long>(client.frames_sent),
            static_cast<unsigned long long>(client.frames_dropped));
   ::close(client.fd);
   client.fd = -1;
   client.queue.clear();
-  ++totals_.clients_evicted;
 }
 
 void TcpSink::close_client(Client& client) {

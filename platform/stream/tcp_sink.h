@@ -68,6 +68,7 @@ class TcpSink final : public MatchSink {
   bool closing_done(int64_t now_ms) const;
   void disconnect(Client& client, int error);
   void evict(Client& client, const char* why);
+  void drop(Client& client, const char* event, const char* why);  // logs it, closes the socket
   void close_client(Client& client);
   void wake();
 

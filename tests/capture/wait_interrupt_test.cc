@@ -18,6 +18,8 @@
 namespace xfeat::capture {
 namespace {
 
+using testing::ScriptedFrameSource;
+
 // Raises the interrupt from another thread while `wait` waits (or before: the flag stays up).
 template <typename Wait>
 Status interrupted_wait(Wait wait) {

@@ -438,10 +438,9 @@ struct ClientLine {
   bool found = false;
 };
 
-// "  client N 127.0.0.1:PORT: S sent, L lost" of the final summary.
-ClientLine summary_for(const std::string& err, int port) {
+// The first line of `err` that `line` matches, its two groups the frames sent and lost.
+ClientLine client_counts(const std::string& err, const std::regex& line) {
   ClientLine c;
-  const std::regex line("client [0-9]+ 127\\.0\\.0\\.1:" + std::to_string(port) + ": ([0-9]+) sent, ([0-9]+) lost");
   std::smatch m;
   if (std::regex_search(err, m, line)) {
     c.found = true;
@@ -449,6 +448,12 @@ ClientLine summary_for(const std::string& err, int port) {
     c.lost = std::stoull(m[2]);
   }
   return c;
+}
+
+// "  client N 127.0.0.1:PORT: S sent, L lost" of the final summary.
+ClientLine summary_for(const std::string& err, int port) {
+  return client_counts(err, std::regex("client [0-9]+ 127\\.0\\.0\\.1:" + std::to_string(port) +
+                                       ": ([0-9]+) sent, ([0-9]+) lost"));
 }
 
 TEST(TrackCli, TcpReadingClientGetsWholeFramesWhileAStalledOneNeverBlocks) {
@@ -475,17 +480,10 @@ TEST(TrackCli, TcpReadingClientGetsWholeFramesWhileAStalledOneNeverBlocks) {
 // The summary's per-client line; for a client the sink evicted (it stopped reading for 5 s,
 // likely under emulation), its eviction line, which carries the same counts.
 ClientLine evicted_or_summary_for(const std::string& err, int port) {
-  ClientLine c = summary_for(err, port);
+  const ClientLine c = summary_for(err, port);
   if (c.found) return c;
-  const std::regex line("client [0-9]+ \\(127\\.0\\.0\\.1:" + std::to_string(port) +
-                        "\\) evicted \\(.*\\) after ([0-9]+) frames sent, ([0-9]+) dropped");
-  std::smatch m;
-  if (std::regex_search(err, m, line)) {
-    c.found = true;
-    c.sent = std::stoull(m[1]);
-    c.lost = std::stoull(m[2]);
-  }
-  return c;
+  return client_counts(err, std::regex("client [0-9]+ \\(127\\.0\\.0\\.1:" + std::to_string(port) +
+                                       "\\) evicted \\(.*\\) after ([0-9]+) frames sent, ([0-9]+) dropped"));
 }
 
 TEST(TrackCli, TcpSummaryReportsEachClientsLosses) {
