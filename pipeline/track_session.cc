@@ -53,7 +53,8 @@ Status TrackSession::open(const TrackSessionOptions& options) {
   if (st.options.reference_frame >= 0) st.options.tracker.mode = TrackingMode::kReferenceFrame;
   st.pipeline = st.options.star ? make_star_track_pipeline()
                                : make_sparse_track_pipeline(st.options.extractor, st.options.tracker);
-  Status s = st.feed.open(st.options.source, st.pipeline->frame_width(), st.pipeline->frame_height());
+  Status s = st.feed.open(st.options.source, st.pipeline->frame_width(), st.pipeline->frame_height(),
+                         st.options.source_timeout_ms);
   if (s) s = st.feed.next(&st.frame);
   st.have_frame = static_cast<bool>(s);
   if (s && !st.options.draw_dir.empty()) s = make_dir(st.options.draw_dir);

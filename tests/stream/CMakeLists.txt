@@ -12,10 +12,14 @@ xfeat_add_test(test_stream_format
     file_sink_test.cc
   LIBS xfeat_stream
   TIMEOUT 60)
+# The tracker's ids past 32 bits, through both encodings.
+xfeat_add_test(test_stream_track_ids
+  SOURCES track_id_range_test.cc
+  LIBS xfeat_stream xfeat_track
+  TIMEOUT 60)
 xfeat_add_test(test_stream_tcp
   SOURCES tcp_sink_test.cc
-  LIBS xfeat_stream Threads::Threads
-  TIMEOUT 120)
+  LIBS xfeat_stream Threads::Threads)
 # Its own binary: it replaces the global allocation functions.
 xfeat_add_test(test_stream_no_allocation
   SOURCES no_allocation_test.cc
