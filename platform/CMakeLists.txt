@@ -4,32 +4,33 @@ add_library(xfeat_platform STATIC
   io/atomic_write.cc
   io/exif_orientation.cc
   io/image_file.cc
-  io/png_gamma.cc
-  io/pnm_decode.cc)
+  io/image_limits.cc
+  io/jpeg_decode.cc
+  io/png_decode.cc
+  io/png_encode.cc
+  io/pnm_decode.cc
+  io/regular_file.cc)
 target_include_directories(xfeat_platform PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(xfeat_platform PUBLIC xfeat_image)
 
-# PNG/JPEG decoding and PNG writing: stb_image(+_write), which Debian ships compiled as libstb
-# (package libstb-dev), as target xfeat_stb. find_path/find_library rather than pkg-config so a
-# cross sysroot works too. A cross build without the target's libstb (the usual case: Debian has
-# no libstb for the cross sysroot) compiles stb's implementation itself from the build host's
-# headers, which are the complete, architecture-independent source.
-find_path(XFEAT_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb)
-find_library(XFEAT_STB_LIBRARY stb)
-if(NOT XFEAT_STB_INCLUDE_DIR OR (NOT XFEAT_STB_LIBRARY AND NOT CMAKE_CROSSCOMPILING))
-  message(FATAL_ERROR "stb_image not found: install libstb-dev (headers in include/stb, libstb.so)")
+# PNG and JPEG through libpng and libjpeg-turbo (Debian libpng-dev, libjpeg62-turbo-dev; both
+# fuzzed upstream, and what OpenCV decodes with). A cross build links the target's multiarch
+# packages (libpng-dev:arm64 ...: scripts/install-deps.sh --cross-aarch64), which live in
+# /usr/lib/<triplet> where the cross compiler looks but CMake's sysroot-rooted search does not.
+if(CMAKE_CROSSCOMPILING AND CMAKE_LIBRARY_ARCHITECTURE)
+  set(_xfeat_target_libs NO_DEFAULT_PATH PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
 endif()
-if(XFEAT_STB_LIBRARY)
-  add_library(xfeat_stb INTERFACE)
-  target_include_directories(xfeat_stb INTERFACE ${XFEAT_STB_INCLUDE_DIR})
-  target_link_libraries(xfeat_stb INTERFACE ${XFEAT_STB_LIBRARY})
-else()
-  message(STATUS "xfeat_platform: no target libstb, compiling stb_image(_write) from ${XFEAT_STB_INCLUDE_DIR}")
-  add_library(xfeat_stb STATIC io/stb_implementation.c)
-  target_include_directories(xfeat_stb PUBLIC ${XFEAT_STB_INCLUDE_DIR})
-  target_link_libraries(xfeat_stb PRIVATE m)
-  set_source_files_properties(io/stb_implementation.c PROPERTIES COMPILE_OPTIONS "-w")  # third-party code
-endif()
-target_link_libraries(xfeat_platform PRIVATE xfeat_stb)
+find_path(XFEAT_PNG_INCLUDE_DIR png.h PATH_SUFFIXES libpng16)
+find_library(XFEAT_PNG_LIBRARY NAMES png16 png ${_xfeat_target_libs})
+find_path(XFEAT_JPEG_INCLUDE_DIR jpeglib.h)
+find_library(XFEAT_JPEG_LIBRARY NAMES jpeg ${_xfeat_target_libs})
+foreach(_lib PNG JPEG)
+  if(NOT XFEAT_${_lib}_INCLUDE_DIR OR NOT XFEAT_${_lib}_LIBRARY)
+    message(FATAL_ERROR "${_lib} library not found: install libpng-dev and libjpeg62-turbo-dev "
+                        "(for a cross build, the target's: scripts/install-deps.sh --cross-aarch64)")
+  endif()
+endforeach()
+target_include_directories(xfeat_platform PRIVATE ${XFEAT_PNG_INCLUDE_DIR} ${XFEAT_JPEG_INCLUDE_DIR})
+target_link_libraries(xfeat_platform PRIVATE ${XFEAT_PNG_LIBRARY} ${XFEAT_JPEG_LIBRARY})
 add_subdirectory(stream)
 add_subdirectory(capture)

@@ -4,8 +4,9 @@
 #   --with-reference   also the PyTorch reference pipeline's packages (python3-torch, opencv), for
 #                      ../shared/tools/xfeat_reference.py, xfeat_eval.py and bench/reference_bench.py
 #   --cross-aarch64    also the aarch64 cross build and its emulated test run (scripts/test-aarch64.sh):
-#                      Debian's cross g++, qemu-user (no binfmt_misc needed) and GoogleTest's sources;
-#                      stb and Eigen come from the host packages above (see platform/, tests/)
+#                      Debian's cross g++, qemu-user (no binfmt_misc needed), GoogleTest's sources
+#                      and the arm64 (multiarch) libpng and libjpeg-turbo; Eigen comes from the host
+#                      packages above (see platform/, tests/)
 set -euo pipefail
 
 packages=(
@@ -14,7 +15,7 @@ packages=(
   clang libclang-rt-14-dev          # libFuzzer targets
   libzip-dev                        # codegen: the checkpoint is a zip archive
   libonnx-dev libprotobuf-dev protobuf-compiler   # codegen: ONNX exports
-  libstb-dev                        # PGM/PNG/JPEG reading and PNG writing
+  libpng-dev libjpeg62-turbo-dev    # PNG/JPEG reading (untrusted input) and PNG writing
   libeigen3-dev                     # geometry (matching and tracking)
   libcamera-dev                     # libcamera frame source (Raspberry Pi camera modules)
   python3 python3-numpy             # test fixtures and the evaluation scripts
@@ -24,6 +25,7 @@ cross_aarch64=(
   g++-aarch64-linux-gnu             # cross compiler, with libc6-dev-arm64-cross and libstdc++ for arm64
   qemu-user                         # qemu-aarch64: ctest's emulator in the cross build
   googletest                        # GoogleTest sources (/usr/src/googletest), built for the target
+  libpng-dev:arm64 libjpeg62-turbo-dev:arm64   # the image decoders for the target (multiarch)
 )
 
 with_reference=0
@@ -43,6 +45,11 @@ sudo=""
 if [ "$(id -u)" != 0 ]; then
   command -v sudo >/dev/null || { echo "install-deps.sh: run as root or install sudo" >&2; exit 1; }
   sudo=sudo
+fi
+
+# The arm64 packages need Debian's multiarch: arm64 added as a foreign architecture (once).
+if [ "$with_cross" = 1 ] && ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  $sudo dpkg --add-architecture arm64
 fi
 
 missing=()

@@ -17,7 +17,7 @@ set(CMAKE_CXX_FLAGS_INIT "${XFEAT_CPU_FLAGS}")
 set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu)
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)   # header-only packages (GoogleTest sources, stb, Eigen)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)   # header-only packages (GoogleTest sources, Eigen)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 
 # Cortex-A53 is what we tune for; qemu's default "max" CPU would advertise extensions it lacks.

@@ -1,6 +1,7 @@
 #include "platform/capture/image_directory_source.h"
 
 #include <dirent.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cctype>
@@ -54,12 +55,14 @@ bool timestamp_from_file_name(const std::string& file_name, int64_t* t_us) {
   return true;
 }
 
-ImageDirectorySource::ImageDirectorySource(std::string directory, int frame_w, int frame_h, FitMode fit)
+ImageDirectorySource::ImageDirectorySource(std::string directory, int frame_w, int frame_h, FitMode fit,
+                                           const io::ImageLimits& limits)
     : directory_(std::move(directory)),
       name_("images:" + directory_),
       frame_w_(frame_w),
       frame_h_(frame_h),
       fit_(fit),
+      limits_(limits),
       description_(name_) {}
 
 Status ImageDirectorySource::start() {
@@ -74,12 +77,23 @@ Status ImageDirectorySource::start() {
     if (entry->d_name[0] != '.' && has_image_extension(entry->d_name)) names.emplace_back(entry->d_name);
   }
   ::closedir(dir);
-  if (names.empty()) {
-    return source_error(name_.c_str(), "no image files (png, pgm, ppm, jpg, jpeg) in %s", directory_.c_str());
-  }
   std::sort(names.begin(), names.end());
   const std::string prefix = directory_.empty() || directory_.back() == '/' ? directory_ : directory_ + "/";
-  for (const std::string& n : names) files_.push_back(prefix + n);
+  for (const std::string& n : names) {
+    // stat, not lstat: a symlink to a regular file is fine, one to /dev/zero or a FIFO is not.
+    const std::string path = prefix + n;
+    struct stat st;
+    if (::stat(path.c_str(), &st) != 0) {
+      std::fprintf(stderr, "%s: skipping %s: %s\n", name_.c_str(), path.c_str(), std::strerror(errno));
+    } else if (!S_ISREG(st.st_mode)) {
+      std::fprintf(stderr, "%s: skipping %s: not a regular file\n", name_.c_str(), path.c_str());
+    } else {
+      files_.push_back(path);
+    }
+  }
+  if (files_.empty()) {
+    return source_error(name_.c_str(), "no image files (png, pgm, ppm, jpg, jpeg) in %s", directory_.c_str());
+  }
 
   frame_.width = frame_w_;
   frame_.height = frame_h_;
@@ -102,7 +116,7 @@ Status ImageDirectorySource::next(CapturedFrame* out, int /*timeout_ms: files ne
   const size_t index = next_index_;
   const std::string& path = files_[index];
   const int64_t read_time_us = monotonic_us();
-  Status s = io::read_gray_image(path, &decoded_);
+  Status s = io::read_gray_image(path, &decoded_, limits_);
   if (!s) return source_error(name_.c_str(), "frame %zu: %s", index, s.message());
   // Files may differ in size; the conversion tables are rebuilt only when they do.
   const FrameLayout& in = converter_.input();

@@ -6,6 +6,11 @@
 // 1311868169.163498.png) gives t_capture_us = that time; other names (including bare integers,
 // which are usually frame indices such as 000123.png) get the monotonic time the file was read.
 // Decoding allocates per frame; this source is for replay, not for the allocation-free loop.
+//
+// Only regular files are read: an entry named like an image that is a directory, FIFO, socket or
+// device (or a symlink to one, such as /dev/zero) is skipped by start() with a warning on stderr,
+// and one that becomes such later is an error naming it. Each file is held to `limits`
+// (io::ImageLimits: 64 Mpixel by default) before its pixels are allocated.
 #pragma once
 
 #include <cstdint>
@@ -15,12 +20,14 @@
 #include "platform/capture/frame_converter.h"
 #include "platform/capture/frame_fit.h"
 #include "platform/capture/frame_source.h"
+#include "platform/io/image_limits.h"
 
 namespace xfeat::capture {
 
 class ImageDirectorySource final : public FrameSource {
  public:
-  ImageDirectorySource(std::string directory, int frame_w, int frame_h, FitMode fit);
+  ImageDirectorySource(std::string directory, int frame_w, int frame_h, FitMode fit,
+                       const io::ImageLimits& limits = io::ImageLimits{});
 
   Status start() override;
   Status next(CapturedFrame* out, int timeout_ms) override;
@@ -37,6 +44,7 @@ class ImageDirectorySource final : public FrameSource {
   const std::string name_;  // "images:DIR"
   const int frame_w_, frame_h_;
   const FitMode fit_;
+  const io::ImageLimits limits_;
   std::vector<std::string> files_;
   size_t next_index_ = 0;
   bool started_ = false;

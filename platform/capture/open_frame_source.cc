@@ -18,7 +18,8 @@ Status open_frame_source(const std::string& uri, int frame_w, int frame_h, std::
   if (!s) return s;
   switch (parsed.kind) {
     case SourceKind::kImages:
-      *out = std::make_unique<ImageDirectorySource>(parsed.path, frame_w, frame_h, options.fit);
+      *out = std::make_unique<ImageDirectorySource>(parsed.path, frame_w, frame_h, options.fit,
+                                                    options.image_limits);
       return Status::ok();
     case SourceKind::kRaw:
       *out = std::make_unique<RawStreamSource>(parsed.path, parsed.width, parsed.height, parsed.format, frame_w,

@@ -8,6 +8,7 @@
 #include "platform/capture/frame_fit.h"
 #include "platform/capture/frame_source.h"
 #include "platform/capture/v4l2_device.h"
+#include "platform/io/image_limits.h"
 #include "runtime/status.h"
 
 namespace xfeat::capture {
@@ -16,6 +17,7 @@ struct SourceOptions {
   FitMode fit = FitMode::kResize;  // how frames of another size or aspect become frame_w x frame_h
   int buffer_count = 4;            // camera buffers (v4l2, libcamera); at least 3 are used
   V4l2Device* v4l2 = nullptr;      // the kernel seam; nullptr = the real kernel (tests pass a fake)
+  io::ImageLimits image_limits;    // images: each file's size limit (--max-image-pixels)
 };
 
 // Parses `uri` and builds the matching source. Only the URI is checked here: devices and files

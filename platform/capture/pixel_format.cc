@@ -5,6 +5,8 @@
 
 #include <initializer_list>
 
+#include "platform/io/image_limits.h"
+
 namespace xfeat::capture {
 
 const char* pixel_format_name(PixelFormat format) {
@@ -68,6 +70,13 @@ FourccText fourcc_text(uint32_t fourcc) {
 Status packed_frame_layout(PixelFormat format, int width, int height, FrameLayout* out) {
   if (width <= 0 || height <= 0) {
     return Status::error("frame size %dx%d is not positive", width, height);
+  }
+  // The same bound as image files, before any frame buffer is sized from it.
+  if (width > io::kMaxImageSide || height > io::kMaxImageSide ||
+      static_cast<int64_t>(width) * height > io::kMaxImagePixels) {
+    return Status::error("frame size %dx%d exceeds the limit of %lld pixels (at most %lld per side)",
+                         width, height, static_cast<long long>(io::kMaxImagePixels),
+                         static_cast<long long>(io::kMaxImageSide));
   }
   const size_t pixels = static_cast<size_t>(width) * height;
   FrameLayout layout;

@@ -43,7 +43,8 @@ struct FrameLayout {
 };
 
 // Tightly packed layout (no row padding), as ffmpeg `-f rawvideo` writes it. Errors when the
-// size is not positive or is odd where the format subsamples chroma (YUYV/UYVY width, NV12 both).
+// size is not positive, beyond io::kMaxImagePixels (64 Mpixel) or 65535 per side, or is odd
+// where the format subsamples chroma (YUYV/UYVY width, NV12 both).
 Status packed_frame_layout(PixelFormat format, int width, int height, FrameLayout* out);
 
 // Bytes a buffer must hold for luma of `layout` to be read (the last row need not be padded).

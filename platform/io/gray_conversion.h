@@ -1,5 +1,6 @@
-// Colour-to-grey rules of OpenCV's imread(IMREAD_GRAYSCALE). They differ by decoder, and a one
-// level difference moves keypoints, so each format uses the rule its OpenCV decoder uses.
+// Colour-to-grey rules of OpenCV's imread(IMREAD_GRAYSCALE) that this project computes itself.
+// They differ by decoder, and a one level difference moves keypoints, so each format uses the rule
+// its OpenCV decoder uses. PNG's rule is libpng's own and is applied by libpng (png_decode.h).
 #pragma once
 
 #include <cstdint>
@@ -11,17 +12,11 @@ inline uint8_t rgb_to_gray_cvtcolor(uint8_t r, uint8_t g, uint8_t b) {
   return static_cast<uint8_t>((r * 4899 + g * 9617 + b * 1868 + (1 << 13)) >> 14);
 }
 
-// PNG: OpenCV asks libpng for png_set_rgb_to_gray(0.299, 0.587). libpng turns the coefficients
-// into 15-bit integers by truncation (9797, 19234, blue = 32768 - both = 3737) and, for 8-bit
-// files without gamma information, truncates the sum.
-inline uint8_t rgb_to_gray_libpng8(uint8_t r, uint8_t g, uint8_t b) {
-  return static_cast<uint8_t>((r * 9797u + g * 19234u + b * 3737u) >> 15);
-}
-
-// 16-bit PNG: libpng converts at 16 bits with rounding, then OpenCV's strip_16 keeps the high byte.
-inline uint8_t rgb_to_gray_libpng16(uint16_t r, uint16_t g, uint16_t b) {
-  const uint32_t gray16 = (r * 9797u + g * 19234u + b * 3737u + 16384u) >> 15;
-  return static_cast<uint8_t>(gray16 >> 8);
+// CMYK JPEG (as libjpeg hands it over, Adobe's inverted samples): OpenCV's
+// icvCvt_CMYK2Gray_8u_C4C1R turns each ink into its colour channel, then applies the rule above.
+inline uint8_t cmyk_to_gray_opencv(uint8_t c, uint8_t m, uint8_t y, uint8_t k) {
+  const auto channel = [k](int ink) { return static_cast<uint8_t>(k - ((255 - ink) * k >> 8)); };
+  return rgb_to_gray_cvtcolor(channel(c), channel(m), channel(y));
 }
 
 }  // namespace xfeat::io

@@ -50,10 +50,6 @@ class NumberReader {
   const uint8_t* end_;
 };
 
-// Corrupt headers must not make us allocate gigabytes (OpenCV's limits are 2^20 per side).
-constexpr int kMaxSide = 1 << 20;
-constexpr long long kMaxPixels = 1LL << 28;
-
 }  // namespace
 
 bool looks_like_pnm(const uint8_t* data, size_t size) {
@@ -61,7 +57,7 @@ bool looks_like_pnm(const uint8_t* data, size_t size) {
 }
 
 Status decode_pnm_gray(const uint8_t* data, size_t size, const std::string& name,
-                       image::GrayImage* out) {
+                       const ImageLimits& limits, image::GrayImage* out) {
   if (!looks_like_pnm(data, size)) return Status::error("%s: not a PGM/PPM file", name.c_str());
   const char kind = static_cast<char>(data[1]);
   if (kind == '1' || kind == '4')
@@ -74,23 +70,24 @@ Status decode_pnm_gray(const uint8_t* data, size_t size, const std::string& name
   const char* why = nullptr;
   if (!header.next(&width, &why) || !header.next(&height, &why) || !header.next(&maxval, &why))
     return Status::error("%s: bad P%c header: %s", name.c_str(), kind, why);
-  if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide ||
-      static_cast<long long>(width) * height > kMaxPixels)
-    return Status::error("%s: unsupported image size %dx%d", name.c_str(), width, height);
+  Status size_ok = check_image_size(width, height, limits, name);
+  if (!size_ok) return size_ok;
   if (maxval <= 0 || maxval > 65535)
     return Status::error("%s: maxval %d outside 1..65535", name.c_str(), maxval);
 
+  // Before allocating: the file must hold the samples its header promises (binary: 1 or 2 bytes
+  // each; ASCII: at least one digit each, and a separator between two).
   const bool wide = maxval > 255;
   const size_t samples = static_cast<size_t>(width) * height * channels;
+  const uint8_t* p = header.position();
+  const size_t available = static_cast<size_t>(data + size - p);
+  const size_t needed = binary ? samples * (wide ? 2 : 1) : 2 * samples - 1;
+  if (available < needed)
+    return Status::error("%s: truncated pixel data (%zu bytes for %zu samples of %dx%d)",
+                         name.c_str(), available, samples, width, height);
   std::vector<uint8_t> sample8(samples);  // every sample reduced to 8 bits, OpenCV's way
 
   if (binary) {
-    const uint8_t* p = header.position();
-    const size_t available = static_cast<size_t>(data + size - p);
-    const size_t needed = samples * (wide ? 2 : 1);
-    if (available < needed)
-      return Status::error("%s: truncated pixel data (%zu of %zu bytes)", name.c_str(), available,
-                           needed);
     for (size_t i = 0; i < samples; ++i)
       sample8[i] = wide ? p[2 * i] : p[i];  // big-endian high byte
   } else {

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <string>
 
+#include "platform/io/image_limits.h"
 #include "runtime/image/gray_image.h"
 #include "runtime/status.h"
 
@@ -21,8 +22,9 @@ namespace xfeat::io {
 // True if `data` starts like a PNM file ('P', a digit 1-6, whitespace), the test OpenCV uses.
 bool looks_like_pnm(const uint8_t* data, size_t size);
 
-// `name` only labels error messages. *out is written only on success.
+// `name` only labels error messages. The header's size is checked against `limits`, and against
+// the bytes the file holds, before anything is allocated. *out is written only on success.
 Status decode_pnm_gray(const uint8_t* data, size_t size, const std::string& name,
-                       image::GrayImage* out);
+                       const ImageLimits& limits, image::GrayImage* out);
 
 }  // namespace xfeat::io

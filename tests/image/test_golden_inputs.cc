@@ -1,11 +1,7 @@
 // The goldens' 480x360 inputs are cv2.imread(source, IMREAD_GRAYSCALE) then cv2.resize(...,
 // INTER_AREA) (see golden/manifest.json). Reading the source here and resizing with AreaResizer
-// must give the same frame: exactly for PNG and PPM sources. JPEG sources go through a different
-// IDCT (stb_image's vs libjpeg-turbo's), which moves ~0.12% of the full-size pixels by one level
-// (1462 of 1254528 for scannet_a). The area average keeps such an error at one level at most and
-// passes it to about as many output pixels (measured: 200 and 217 of 172800, 0.12%), so the bound
-// is one level on at most 0.25% of the output: twice the measured share, far below what a wrong
-// colour rule or resize would give (those move most pixels).
+// must give the same frame exactly, for every format: PNG through libpng with OpenCV's
+// transformations, JPEG through libjpeg-turbo as OpenCV decodes it, PPM with OpenCV's rules.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,16 +19,15 @@ namespace {
 struct GoldenInput {
   const char* name;
   const char* source;  // relative to the shared root
-  bool lossy;          // JPEG: decoder differences allowed within the bound above
 };
 
 const GoldenInput kGoldenInputs[] = {
-    {"graffiti_1", "data/hpatches/v_graffiti/1.ppm", false},
-    {"graffiti_2", "data/hpatches/v_graffiti/2.ppm", false},
-    {"tum_00", "data/tum_fr2_desk/1311868169.163498.png", false},
-    {"tum_05", "data/tum_fr2_desk/1311868169.663240.png", false},
-    {"scannet_a", "data/scannet/scene0711_00_frame-001680.jpg", true},
-    {"scannet_b", "data/scannet/scene0711_00_frame-001995.jpg", true},
+    {"graffiti_1", "data/hpatches/v_graffiti/1.ppm"},
+    {"graffiti_2", "data/hpatches/v_graffiti/2.ppm"},
+    {"tum_00", "data/tum_fr2_desk/1311868169.163498.png"},
+    {"tum_05", "data/tum_fr2_desk/1311868169.663240.png"},
+    {"scannet_a", "data/scannet/scene0711_00_frame-001680.jpg"},
+    {"scannet_b", "data/scannet/scene0711_00_frame-001995.jpg"},
 };
 
 void PrintTo(const GoldenInput& g, std::ostream* os) { *os << g.name; }
@@ -69,13 +64,8 @@ TEST_P(GoldenInputTest, ReaderPlusAreaResizeReproducesGoldenFrame) {
             << " of " << frame.size() << "\n";
   RecordProperty("max_abs_diff", max_diff);
   RecordProperty("differing_pixels", static_cast<int>(differing));
-  if (g.lossy) {
-    EXPECT_LE(max_diff, 1);
-    EXPECT_LE(differing, static_cast<long>(frame.size() / 400));
-  } else {
-    EXPECT_EQ(max_diff, 0);
-    EXPECT_EQ(differing, 0);
-  }
+  EXPECT_EQ(max_diff, 0);
+  EXPECT_EQ(differing, 0);
 }
 
 std::string golden_name(const ::testing::TestParamInfo<GoldenInput>& p) { return p.param.name; }

@@ -1,7 +1,6 @@
 // read_gray_image / write_pgm / write_png_rgb: round trips, OpenCV's grey rules per format with
 // hand-computed pixels, and every error path naming the file.
 #include <gtest/gtest.h>
-#include <stb_image_write.h>  // makes the JPEG fixture
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,6 +13,7 @@
 
 #include "platform/io/exif_orientation.h"
 #include "platform/io/image_file.h"
+#include "tests/image/jpeg_fixture.h"
 #include "tests/image/png_builder.h"
 
 namespace xfeat::io {
@@ -256,12 +256,7 @@ TEST(ImageFile, JpegReadsLumaAndAppliesOrientation) {
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 16; ++x)
       for (int c = 0; c < 3; ++c) rgb[(y * w + x) * 3 + c] = 0;
-  Bytes jpeg;
-  auto collect = [](void* context, void* data, int size) {
-    auto* out = static_cast<Bytes*>(context);
-    out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
-  };
-  ASSERT_NE(stbi_write_jpg_to_func(collect, &jpeg, w, h, 3, rgb.data(), 100), 0);
+  const Bytes jpeg = testing::encode_jpeg(rgb.data(), w, h, 3, 100);
 
   const std::string path = temp_path("photo.jpg");
   write_bytes(path, jpeg);
