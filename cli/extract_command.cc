@@ -18,7 +18,7 @@ namespace xfeat::cli {
 namespace {
 
 constexpr char kHelp[] =
-    "usage: xfeat extract IMAGE [--top-k N] [--threshold T] [--out DIR]\n"
+    "usage: xfeat extract IMAGE [--top-k N] [--threshold T] [--out DIR] [--max-image-pixels N]\n"
     "\n"
     "Detects XFeat keypoints and computes their 64-d descriptors. IMAGE is PGM, PNG or JPEG; colour is\n"
     "converted to grey and images of another size are area-resized to the graph's frame size.\n"
@@ -74,21 +74,23 @@ void print_summary(const std::string& path, const ImageFrame& img, const Extract
 
 int extract_command(int argc, char** argv) {
   CommandLine cl;
-  Status s = cl.parse(argc, argv, {{"--top-k", true}, {"--threshold", true}, {"--out", true}, {"--help", false}});
+  Status s = cl.parse(argc, argv, {{"--top-k", true}, {"--threshold", true}, {"--out", true}, kMaxImagePixelsOption, {"--help", false}});
   if (s && cl.has("--help")) {
-    std::fputs(kHelp, stdout);
+    std::fputs((std::string(kHelp) + kMaxImagePixelsHelp).c_str(), stdout);
     return 0;
   }
   ExtractorOptions options;
   if (s) s = cl.get_int("--top-k", kDefaultTopK, 1, kDefaultTopK, &options.top_k);
   if (s) s = cl.get_float("--threshold", 0.05f, 0.0f, 1.0f, &options.detection_threshold);
+  io::ImageLimits limits;
+  if (s) s = get_image_limits(cl, &limits);
   if (s && cl.positionals().size() != 1) s = Status::error("extract takes one IMAGE (see --help)");
   if (!s) return fail("extract", s);
 
   const std::string path = cl.positionals()[0];
   Extractor extractor(model::default_graph(), options);
   ImageFrame img;
-  s = load_image_frame(path, extractor.frame_width(), extractor.frame_height(), &img);
+  s = load_image_frame(path, extractor.frame_width(), extractor.frame_height(), limits, &img);
   Features features;
   const auto t0 = std::chrono::steady_clock::now();
   if (s) s = extractor.extract(image::view_of(img.frame), features);

@@ -5,9 +5,22 @@
 
 namespace xfeat::cli {
 
-Status load_image_frame(const std::string& path, int frame_w, int frame_h, ImageFrame* out) {
+const char kMaxImagePixelsHelp[] =
+    "  --max-image-pixels N   refuse image files of more than N pixels, from their header, before\n"
+    "                   decoding (default and maximum 67108864 = 64 Mpixel; 65535 per side)\n";
+
+Status get_image_limits(const CommandLine& cl, io::ImageLimits* out) {
+  int max_pixels = 0;
+  Status s = cl.get_int("--max-image-pixels", static_cast<int>(io::kMaxImagePixels), 1,
+                        static_cast<int>(io::kMaxImagePixels), &max_pixels);
+  if (s) out->max_pixels = max_pixels;
+  return s;
+}
+
+Status load_image_frame(const std::string& path, int frame_w, int frame_h, const io::ImageLimits& limits,
+                        ImageFrame* out) {
   image::GrayImage source;
-  Status s = io::read_gray_image(path, &source);
+  Status s = io::read_gray_image(path, &source, limits);
   if (!s) return s;
   out->source_w = source.width;
   out->source_h = source.height;

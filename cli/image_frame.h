@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "cli/command_line.h"
+#include "platform/io/image_limits.h"
 #include "runtime/image/gray_image.h"
 #include "runtime/status.h"
 
@@ -15,6 +17,12 @@ struct ImageFrame {
   float to_source_x = 1.0f, to_source_y = 1.0f;  // source pixels per frame pixel
 };
 
-Status load_image_frame(const std::string& path, int frame_w, int frame_h, ImageFrame* out);
+Status load_image_frame(const std::string& path, int frame_w, int frame_h, const io::ImageLimits& limits,
+                        ImageFrame* out);
+
+// --max-image-pixels N, shared by extract, match and track: its --help line and its value.
+extern const char kMaxImagePixelsHelp[];
+inline constexpr OptionSpec kMaxImagePixelsOption = {"--max-image-pixels", true};
+Status get_image_limits(const CommandLine& cl, io::ImageLimits* out);
 
 }  // namespace xfeat::cli

@@ -15,6 +15,7 @@ namespace {
 
 constexpr char kHelp[] =
     "usage: xfeat match IMG1 IMG2 [--top-k N] [--min-cossim C] [--star] [--format txt|json]\n"
+    "                   [--max-image-pixels N]\n"
     "\n"
     "Extracts XFeat features from both images and matches them by mutual nearest neighbours on\n"
     "cosine similarity (the published match_xfeat). Each match is printed as `x0 y0 x1 y1`, in\n"
@@ -31,8 +32,9 @@ struct ImageFeatures {
   Features features;
 };
 
-Status extract_image(Extractor& extractor, const std::string& path, ImageFeatures* out) {
-  Status s = load_image_frame(path, extractor.frame_width(), extractor.frame_height(), &out->image);
+Status extract_image(Extractor& extractor, const std::string& path, const io::ImageLimits& limits,
+                     ImageFeatures* out) {
+  Status s = load_image_frame(path, extractor.frame_width(), extractor.frame_height(), limits, &out->image);
   if (s) s = extractor.extract(image::view_of(out->image.frame), out->features);
   return s;
 }
@@ -42,27 +44,29 @@ Status extract_image(Extractor& extractor, const std::string& path, ImageFeature
 int match_command(int argc, char** argv) {
   CommandLine cl;
   Status s = cl.parse(argc, argv, {{"--top-k", true}, {"--min-cossim", true}, {"--format", true}, {"--star", false},
-                                   {"--help", false}});
+                                   kMaxImagePixelsOption, {"--help", false}});
   if (s && cl.has("--help")) {
-    std::fputs(kHelp, stdout);
+    std::fputs((std::string(kHelp) + kMaxImagePixelsHelp).c_str(), stdout);
     return 0;
   }
   ExtractorOptions options;
   float min_cossim = MnnMatcher::kNoMinCossim;
   if (s) s = cl.get_int("--top-k", kDefaultTopK, 1, kDefaultTopK, &options.top_k);
   if (s) s = cl.get_float("--min-cossim", MnnMatcher::kNoMinCossim, -1.0f, 1.0f, &min_cossim);
+  io::ImageLimits limits;
+  if (s) s = get_image_limits(cl, &limits);
   const std::string format = cl.get("--format", "txt");
   if (s && format != "txt" && format != "json") s = Status::error("--format takes txt or json, got '%s'", format.c_str());
   if (s && cl.positionals().size() != 2) s = Status::error("match takes two images IMG1 IMG2 (see --help)");
   if (s && cl.has("--star") && (cl.has("--top-k") || cl.has("--min-cossim")))
     s = Status::error("--star takes neither --top-k nor --min-cossim");
   if (!s) return fail("match", s);
-  if (cl.has("--star")) return star_match_images(cl.positionals()[0], cl.positionals()[1], format == "json");
+  if (cl.has("--star")) return star_match_images(cl.positionals()[0], cl.positionals()[1], limits, format == "json");
 
   Extractor extractor(model::default_graph(), options);
   ImageFeatures a, b;
-  s = extract_image(extractor, cl.positionals()[0], &a);
-  if (s) s = extract_image(extractor, cl.positionals()[1], &b);
+  s = extract_image(extractor, cl.positionals()[0], limits, &a);
+  if (s) s = extract_image(extractor, cl.positionals()[1], limits, &b);
   MnnMatcher matcher;
   Matches matches;
   if (s) s = matcher.match(a.features, b.features, &matches, min_cossim);

@@ -4,9 +4,12 @@
 
 #include <string>
 
+#include "platform/io/image_limits.h"
+
 namespace xfeat::cli {
 
 // Returns the exit code; errors are reported as "xfeat match: error: ...".
-int star_match_images(const std::string& path0, const std::string& path1, bool json);
+int star_match_images(const std::string& path0, const std::string& path1, const io::ImageLimits& limits,
+                      bool json);
 
 }  // namespace xfeat::cli

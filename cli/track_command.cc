@@ -10,6 +10,7 @@
 
 #include "cli/command_line.h"
 #include "cli/commands.h"
+#include "cli/image_frame.h"
 #include "cli/track_drawing.h"
 #include "cli/track_pipeline.h"
 #include "platform/capture/capture_thread.h"
@@ -29,6 +30,7 @@ constexpr char kHelp[] =
     "usage: xfeat track [--source URI] [--out -|FILE|tcp://HOST:PORT] [--format jsonl|bin]\n"
     "                   [--draw DIR] [--reference-frame N [--star]] [--max-frames N] [--top-k N]\n"
     "                   [--min-cossim C] [--verify none|homography|fundamental] [--quiet]\n"
+    "                   [--max-image-pixels N]\n"
     "\n"
     "Extracts XFeat features from every frame, matches each frame to the previous one (or to a\n"
     "reference frame) and streams the tracked matches (docs/stream-format.md).\n"
@@ -76,10 +78,10 @@ Status make_dir(const std::string& dir) {
 // through a capture thread that always offers the newest frame and counts the ones dropped.
 class FrameFeed {
  public:
-  Status open(const std::string& uri, int w, int h) {
+  Status open(const std::string& uri, int w, int h, const capture::SourceOptions& options) {
     capture::FrameSourceUri parsed;
     Status s = capture::parse_frame_source_uri(uri, &parsed);
-    if (s) s = capture::open_frame_source(uri, w, h, &source_);
+    if (s) s = capture::open_frame_source(uri, w, h, &source_, options);
     live_ = parsed.kind == capture::SourceKind::kV4l2 || parsed.kind == capture::SourceKind::kLibcamera;
     if (!s) return s;
     if (live_) {
@@ -158,15 +160,18 @@ int track_command(int argc, char** argv) {
   Status s = cl.parse(argc, argv,
                       {{"--source", true}, {"--out", true}, {"--format", true}, {"--draw", true},
                        {"--reference-frame", true}, {"--star", false}, {"--max-frames", true}, {"--top-k", true},
-                       {"--min-cossim", true}, {"--verify", true}, {"--quiet", false}, {"--help", false}});
+                       {"--min-cossim", true}, {"--verify", true}, {"--quiet", false}, kMaxImagePixelsOption,
+                       {"--help", false}});
   if (s && cl.has("--help")) {
-    std::fputs(kHelp, stdout);
+    std::fputs((std::string(kHelp) + kMaxImagePixelsHelp).c_str(), stdout);
     return 0;
   }
   ExtractorOptions ex_options;
   TrackerOptions tr_options;
   int reference_frame = -1, max_frames = 0;
   if (s) s = parse_options(cl, &ex_options, &tr_options, &reference_frame, &max_frames);
+  capture::SourceOptions source_options;
+  if (s) s = get_image_limits(cl, &source_options.image_limits);
   stream::StreamFormat format = stream::StreamFormat::kJsonl;
   const std::string format_name = cl.get("--format", "jsonl");
   if (s && format_name == "bin")
@@ -188,7 +193,7 @@ int track_command(int argc, char** argv) {
   const std::unique_ptr<TrackPipeline> pipeline =
       cl.has("--star") ? make_star_track_pipeline() : make_sparse_track_pipeline(ex_options, tr_options);
   FrameFeed feed;
-  s = feed.open(source_uri, pipeline->frame_width(), pipeline->frame_height());
+  s = feed.open(source_uri, pipeline->frame_width(), pipeline->frame_height(), source_options);
   // The first frame is read before any output exists, so a source that fails at once (missing
   // device, unreadable first image) leaves no empty stream file or drawing directory behind.
   capture::CapturedFrame frame;

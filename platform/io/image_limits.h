@@ -29,7 +29,4 @@ struct ImageLimits {
 Status check_image_size(int64_t width, int64_t height, const ImageLimits& limits,
                         const std::string& name);
 
-// Parses a --max-image-pixels value: a positive integer up to kMaxImagePixels.
-Status parse_max_image_pixels(const char* text, int64_t* out);
-
 }  // namespace xfeat::io

@@ -93,14 +93,14 @@ TEST(CheckpointReader, FuzzSeedsAreValidCheckpoints) {
 }
 
 TEST(CheckpointReader, BroadcastViewsCountTowardsTheFileBudget) {
-  // Each [2^27] stride-0 view of one float is legal alone; three exceed the 2^28 total.
+  // Each [2^21] stride-0 view of one float is legal alone; three exceed the 2^22 total.
   PickleWriter p;
   p.proto(2).empty_dict().mark();
   for (const char* name : {"a", "b", "c"}) {
-    p.unicode(name).torch_tensor("FloatStorage", "0", 4, 0, {int64_t{1} << 27}, {0});
+    p.unicode(name).torch_tensor("FloatStorage", "0", 4, 0, {int64_t{1} << 21}, {0});
   }
   p.setitems().stop();
-  EXPECT_NE(error_of(checkpoint_with(p)).find("add up to more than 268435456 elements"),
+  EXPECT_NE(error_of(checkpoint_with(p)).find("add up to more than 4194304 elements"),
             std::string::npos);
 }
 
@@ -121,7 +121,7 @@ TEST(CheckpointReader, StridesAreCheckedAgainstTheStorage) {
 
 TEST(CheckpointReader, AbsurdShapesAreRefusedBeforeAllocating) {
   EXPECT_NE(error_of(checkpoint_with(one_tensor(4, 0, {1 << 20, 1 << 20}, {0, 0})))
-                .find("more than 268435456 elements"),
+                .find("more than 4194304 elements"),
             std::string::npos);
   EXPECT_NE(error_of(checkpoint_with(one_tensor(4, 0, {-1}, {1}))).find("negative size"),
             std::string::npos);

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# Builds the weight-reader fuzzers (checkpoint, ONNX, pickle) with clang (libFuzzer + ASan +
-# UBSan) and runs each for SECONDS on freshly generated seed corpora.
+# Builds every fuzzer with clang (libFuzzer + ASan + UBSan) and runs each for SECONDS on freshly
+# generated seed corpora: the weight readers (checkpoint, ONNX, pickle) and the parsers of
+# untrusted runtime input (images through io::decode_gray_image, PNM, EXIF orientation, JSONL
+# and binary match streams, raw/V4L2 frame conversion, --source/--out URIs).
 #
 #   tests/fuzz/run_fuzzers.sh [SECONDS [BUILD_DIR]]
 #
-# SECONDS defaults to 60; BUILD_DIR to build-fuzz in the checkout (kept between runs).
+# SECONDS (per target) defaults to 60; BUILD_DIR to build-fuzz in the checkout (kept between
+# runs). Each target's final libFuzzer line (executions, cov:, exec/s) is printed, and a table of
+# them at the end.
 # Exits non-zero if a fuzzer finds a crash, leak or timeout; reproducers are kept in
 # BUILD_DIR/fuzz-artifacts/ and replay with `BUILD_DIR/bin/fuzz_<reader> <file>`.
 # XFEAT_SHARED / XFEAT_WEIGHTS in the environment are passed to the configure step.
@@ -50,7 +54,9 @@ mkdir -p "$build/fuzz-artifacts"
 "$build/bin/xfeat_write_fuzz_seeds" "$corpora"
 
 status=0
-for reader in checkpoint_reader onnx_reader pickle_reader; do
+summary=()
+for reader in checkpoint_reader onnx_reader pickle_reader image_file pnm_decode exif_orientation \
+    jsonl_parser binary_decoder frame_converter source_uri; do
   echo "== fuzz_${reader}: ${seconds}s, max_len ${max_len}, seeds: $(ls "$corpora/$reader" | wc -l)"
   if ! "$build/bin/fuzz_${reader}" "$corpora/$reader" \
       -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \
@@ -63,6 +69,13 @@ for reader in checkpoint_reader onnx_reader pickle_reader; do
     grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|^#[0-9]+.*DONE" \
       "$build/fuzz-artifacts/${reader}.log" || true
     echo "   corpus grew to $(ls "$corpora/$reader" | wc -l) inputs, no crash"
+    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz-artifacts/${reader}.log")
+    done_line=$(grep -E "^#[0-9]+.*DONE" "$build/fuzz-artifacts/${reader}.log" | tail -n 1)
+    cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$done_line")
+    rate=$(sed -n 's/.* exec\/s: \([0-9]*\).*/\1/p' <<< "$done_line")
+    summary+=("$(printf '%-18s %10s %8s %8s' "$reader" "${execs:-?}" "${cov:-?}" "${rate:-?}")")
   fi
 done
+echo "== fuzz summary (${seconds}s each): target, executions, cov, exec/s"
+printf '%s\n' "${summary[@]}"
 exit "$status"

@@ -13,6 +13,7 @@
 
 #include "platform/io/exif_orientation.h"
 #include "platform/io/image_file.h"
+#include "tests/image/exif_fixture.h"
 #include "tests/image/jpeg_fixture.h"
 #include "tests/image/png_builder.h"
 
@@ -178,72 +179,16 @@ TEST(ImageFile, ExifOrientationTurnsImageUpright) {
   }
 }
 
-// The orientation parser only walks marker segments, so a header-only stream is enough for it:
-// SOI, APP0, APP1 "Exif" with a one-entry IFD0, SOS, EOI.
-Bytes jpeg_header_with_orientation(int orientation, bool little_endian) {
-  Bytes tiff = little_endian ? Bytes{'I',
-                                     'I',
-                                     42,
-                                     0,
-                                     8,
-                                     0,
-                                     0,
-                                     0,
-                                     1,
-                                     0,
-                                     0x12,
-                                     0x01,
-                                     3,
-                                     0,
-                                     1,
-                                     0,
-                                     0,
-                                     0,
-                                     uint8_t(orientation),
-                                     0,
-                                     0,
-                                     0,
-                                     0,
-                                     0,
-                                     0,
-                                     0}
-                             : Bytes{'M',  'M',  0, 42, 0, 0, 0, 8, 0, 1,
-                                     0x01, 0x12, 0, 3,  0, 0, 0, 1, 0, uint8_t(orientation),
-                                     0,    0,    0, 0,  0, 0};
-  const size_t length = 2 + 6 + tiff.size();  // length field, "Exif\0\0", TIFF
-  Bytes jpeg = {0xFF,
-                0xD8,
-                0xFF,
-                0xE0,
-                0,
-                4,
-                0,
-                0,  // SOI, a tiny APP0 first
-                0xFF,
-                0xE1,
-                uint8_t(length >> 8),
-                uint8_t(length),
-                'E',
-                'x',
-                'i',
-                'f',
-                0,
-                0};
-  append(&jpeg, tiff);
-  append(&jpeg, {0xFF, 0xDA, 0, 2, 0xFF, 0xD9});
-  return jpeg;
-}
-
 TEST(ImageFile, ExifOrientationIsParsedInBothByteOrders) {
   for (int o = 1; o <= 8; ++o) {
-    const Bytes le = jpeg_header_with_orientation(o, true);
-    const Bytes be = jpeg_header_with_orientation(o, false);
+    const Bytes le = testing::jpeg_header_with_orientation(o, true);
+    const Bytes be = testing::jpeg_header_with_orientation(o, false);
     EXPECT_EQ(jpeg_exif_orientation(le.data(), le.size()), o);
     EXPECT_EQ(jpeg_exif_orientation(be.data(), be.size()), o);
   }
   const Bytes no_exif = {0xFF, 0xD8, 0xFF, 0xDA, 0, 2, 0xFF, 0xD9};
   EXPECT_EQ(jpeg_exif_orientation(no_exif.data(), no_exif.size()), 1);
-  Bytes cut = jpeg_header_with_orientation(6, true);
+  Bytes cut = testing::jpeg_header_with_orientation(6, true);
   cut.resize(20);  // segment length runs past the end
   EXPECT_EQ(jpeg_exif_orientation(cut.data(), cut.size()), 1);
 }
@@ -268,7 +213,7 @@ TEST(ImageFile, JpegReadsLumaAndAppliesOrientation) {
 
   // Splice the APP1 segment of the header-only stream (after its SOI and tiny APP0, before SOS
   // and EOI) in right after the real JPEG's SOI.
-  const Bytes exif = jpeg_header_with_orientation(6, true);
+  const Bytes exif = testing::jpeg_header_with_orientation(6, true);
   const Bytes app1(exif.begin() + 8, exif.end() - 6);
   Bytes rotated = {jpeg[0], jpeg[1]};
   append(&rotated, app1);

@@ -3,6 +3,7 @@
 #include "tests/fuzz/seeds/onnx_model_builder.h"
 #include "tests/fuzz/seeds/pickle_writer.h"
 #include "tests/fuzz/seeds/tiny_checkpoint.h"
+#include "tests/fuzz/seeds/untrusted_input_seeds.h"
 #include "tests/fuzz/seeds/zip_writer.h"
 
 namespace xfeat::fuzz {
@@ -69,7 +70,9 @@ std::vector<Corpus> seed_corpora() {
   pickle.seeds.push_back({"state_dict_protocol4.pkl", p4});
   pickle.seeds.push_back({"all_opcode_families.pkl", all_opcode_families()});
 
-  return {checkpoint, onnx, pickle};
+  std::vector<Corpus> corpora = {checkpoint, onnx, pickle};
+  for (Corpus& c : untrusted_input_corpora()) corpora.push_back(std::move(c));
+  return corpora;
 }
 
 }  // namespace xfeat::fuzz

@@ -18,7 +18,8 @@ struct Corpus {
   std::vector<Seed> seeds;
 };
 
-// One corpus per fuzz target: checkpoint_reader, onnx_reader, pickle_reader.
+// One corpus per fuzz target: checkpoint_reader, onnx_reader, pickle_reader, then those of
+// untrusted_input_seeds.h.
 std::vector<Corpus> seed_corpora();
 
 }  // namespace xfeat::fuzz
