@@ -15,6 +15,7 @@
 #include "platform/capture/monotonic_clock.h"
 #include "platform/capture/source_error.h"
 #include "platform/io/image_file.h"
+#include "platform/io/regular_file.h"
 
 namespace xfeat::capture {
 namespace {
@@ -86,7 +87,8 @@ Status ImageDirectorySource::start() {
     if (::stat(path.c_str(), &st) != 0) {
       std::fprintf(stderr, "%s: skipping %s: %s\n", name_.c_str(), path.c_str(), std::strerror(errno));
     } else if (!S_ISREG(st.st_mode)) {
-      std::fprintf(stderr, "%s: skipping %s: not a regular file\n", name_.c_str(), path.c_str());
+      std::fprintf(stderr, "%s: skipping %s: it is %s, not a regular file\n", name_.c_str(), path.c_str(),
+                   io::file_kind_name(st.st_mode));
     } else {
       files_.push_back(path);
     }

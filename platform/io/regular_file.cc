@@ -10,15 +10,6 @@
 namespace xfeat::io {
 namespace {
 
-const char* file_kind(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
 class FileDescriptor {
  public:
   explicit FileDescriptor(int fd) : fd_(fd) {}
@@ -35,6 +26,16 @@ class FileDescriptor {
 
 }  // namespace
 
+const char* file_kind_name(unsigned mode) {
+  if (S_ISREG(mode)) return "a regular file";
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "a special file";
+}
+
 Status read_regular_file(const std::string& path, size_t max_bytes, std::vector<uint8_t>* bytes) {
   // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer forever. It has no
   // effect on regular files, the only kind read below.
@@ -45,7 +46,7 @@ Status read_regular_file(const std::string& path, size_t max_bytes, std::vector<
   if (::fstat(file.get(), &st) != 0)
     return Status::error("cannot stat %s: %s", path.c_str(), std::strerror(errno));
   if (!S_ISREG(st.st_mode))
-    return Status::error("%s is %s, not a regular file", path.c_str(), file_kind(st.st_mode));
+    return Status::error("%s is %s, not a regular file", path.c_str(), file_kind_name(st.st_mode));
   const uint64_t size = static_cast<uint64_t>(st.st_size);
   if (size > max_bytes)
     return Status::error("%s: file too large (%llu bytes, the limit is %zu)", path.c_str(),

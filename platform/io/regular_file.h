@@ -16,4 +16,7 @@ namespace xfeat::io {
 // regular file (and what it is), larger than max_bytes, read error.
 Status read_regular_file(const std::string& path, size_t max_bytes, std::vector<uint8_t>* bytes);
 
+// "a directory", "a FIFO", "a character device", ... for a stat() st_mode, for messages.
+const char* file_kind_name(unsigned mode);
+
 }  // namespace xfeat::io

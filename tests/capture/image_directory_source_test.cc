@@ -1,5 +1,7 @@
 // images:DIR on the shared TUM sequence and on directories that are missing, empty or broken.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <memory>
@@ -81,6 +83,47 @@ TEST(ImageDirectorySource, DirectoryWithoutImagesIsNamed) {
   ASSERT_FALSE(s);
   EXPECT_TRUE(contains(s, "no image files")) << s.message();
   EXPECT_TRUE(contains(s, tmp.path())) << s.message();
+}
+
+TEST(ImageDirectorySource, EntriesThatAreNotRegularFilesAreSkipped) {
+  // A FIFO would block open() forever, /dev/zero never ends, a directory cannot be read: none of
+  // them named like an image stops or hangs the source.
+  testing::TempDir tmp;
+  const char pgm[] = "P5\n2 2\n255\n\x01\x02\x03\x04";
+  ASSERT_TRUE(tmp.write("d.pgm", pgm, sizeof pgm - 1));
+  ASSERT_EQ(::mkfifo(tmp.file("a.png").c_str(), 0600), 0);
+  ASSERT_EQ(::symlink("/dev/zero", tmp.file("b.png").c_str()), 0);
+  ASSERT_EQ(::mkdir(tmp.file("c.jpg").c_str(), 0700), 0);
+  ImageDirectorySource source(tmp.path(), 2, 2, FitMode::kResize);
+  Status s = source.start();
+  ASSERT_TRUE(s) << s.message();
+  ASSERT_EQ(source.files().size(), 1u);
+  EXPECT_EQ(source.files()[0], tmp.file("d.pgm"));
+  CapturedFrame frame;
+  ASSERT_TRUE(source.next(&frame, 0));
+  EXPECT_EQ(frame.image.row(1)[1], 4);
+  ::rmdir(tmp.file("c.jpg").c_str());
+
+  // Nothing regular left: the usual "no image files" error, at once.
+  ::unlink(tmp.file("d.pgm").c_str());
+  ImageDirectorySource empty(tmp.path(), 2, 2, FitMode::kResize);
+  s = empty.start();
+  ASSERT_FALSE(s);
+  EXPECT_TRUE(contains(s, "no image files")) << s.message();
+}
+
+TEST(ImageDirectorySource, ImageLimitsApplyToEachFile) {
+  testing::TempDir tmp;
+  const char pgm[] = "P5\n4 4\n255\n0123456789abcdef";
+  ASSERT_TRUE(tmp.write("a.pgm", pgm, sizeof pgm - 1));
+  io::ImageLimits limits;
+  limits.max_pixels = 15;
+  ImageDirectorySource source(tmp.path(), 2, 2, FitMode::kResize, limits);
+  ASSERT_TRUE(source.start());
+  CapturedFrame frame;
+  const Status s = source.next(&frame, 0);
+  ASSERT_FALSE(s);
+  EXPECT_TRUE(contains(s, "exceeds the limit of 15 pixels")) << s.message();
 }
 
 TEST(ImageDirectorySource, UnreadableImageNamesTheFile) {

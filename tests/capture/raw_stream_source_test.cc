@@ -14,6 +14,7 @@
 #include "runtime/image/resize_area.h"
 #include "tests/capture/temp_dir.h"
 #include "tests/capture/test_frames.h"
+#include "tests/support/child_usage.h"
 
 namespace xfeat::capture {
 namespace {
@@ -105,6 +106,23 @@ TEST(RawStreamSource, OddWidthYuyvIsRejectedAtStart) {
   Status s = source->start();
   ASSERT_FALSE(s);
   EXPECT_TRUE(contains(s, "even width")) << s.message();
+}
+
+TEST(RawStreamSource, HugeFrameSizesAreRefusedAtStartBeforeAllocating) {
+  // Issue 14: 999999x999999 aborted in bad_alloc, 999999x2000 took 2 GB. Both are refused from
+  // the URI's size, in a child measured for CPU time and peak RSS.
+  const xfeat::testing::FailFastBound bound = xfeat::testing::fail_fast_bound();
+  for (const char* uri : {"raw:-:999999x999999:GREY", "raw:-:999999x2000:YUYV", "raw:-:8194x8192:NV12"}) {
+    const xfeat::testing::ChildUsage usage = xfeat::testing::run_in_child([&] {
+      std::unique_ptr<FrameSource> source;
+      if (!open_frame_source(uri, 32, 24, &source)) return false;
+      const Status s = source->start();
+      return !s && contains(s, "exceeds the limit of 67108864 pixels");
+    });
+    EXPECT_TRUE(usage.succeeded) << uri;
+    EXPECT_LT(usage.cpu_ms, bound.cpu_ms) << uri;
+    EXPECT_LT(usage.max_rss_bytes, bound.max_rss_bytes) << uri;
+  }
 }
 
 TEST(RawStreamSource, PipeTimesOutThenContinuesThePartialFrame) {

@@ -14,6 +14,7 @@
 #include "tests/fuzz/seeds/seed_corpus.h"
 #include "tests/fuzz/seeds/tiny_checkpoint.h"
 #include "tests/fuzz/seeds/zip_writer.h"
+#include "tests/support/child_usage.h"
 #include "tests/support/shared_data.h"
 
 namespace xfeat::codegen {
@@ -144,6 +145,46 @@ TEST(CheckpointReader, ForbiddenGlobalInDataPkl) {
   const std::string error = error_of(checkpoint_with(p));
   EXPECT_NE(error.find("forbidden global 'os system'"), std::string::npos) << error;
   EXPECT_NE(error.find("c/data.pkl"), std::string::npos) << error;
+}
+
+// Issue 14: a 471-byte checkpoint forging its storage size and a deflate bomb both made
+// xfeat-codegen reach 2-3 GB. Storage sizes are bounded by what XFeat's tensors need
+// (kMaxTensorElements) before any entry is inflated: refused within 100 ms and 64 MB.
+TEST(CheckpointReader, ForgedStorageSizesAndDeflateBombsFailFast) {
+  std::vector<uint8_t> bomb;
+  {
+    // 64 MB of zeros deflate to ~64 KB; the pickle claims exactly that many floats.
+    std::vector<uint8_t> zeros(64u << 20, 0);
+    PickleWriter p;
+    p.proto(2).empty_dict().unicode("t").torch_tensor("FloatStorage", "0", int64_t{16} << 20, 0,
+                                                      {int64_t{16} << 20}, {1});
+    p.setitem().stop();
+    bomb = write_zip({{"c/data.pkl", p.bytes()}, {"c/data/0", zeros, /*deflate=*/true}});
+  }
+  std::vector<uint8_t> small_claim_bomb;
+  {
+    std::vector<uint8_t> zeros(64u << 20, 0);
+    small_claim_bomb = write_zip(
+        {{"c/data.pkl", one_tensor(4, 0, {4}, {1}).bytes()}, {"c/data/0", zeros, true}});
+  }
+  const std::vector<uint8_t> forged = checkpoint_with(one_tensor(int64_t{1} << 28, 0, {1}, {1}));
+  const struct {
+    const char* name;
+    const std::vector<uint8_t>& bytes;
+    const char* reason;
+  } cases[] = {{"deflate bomb claiming 16M floats", bomb, "out of range"},
+               {"deflate bomb behind a 4-float storage", small_claim_bomb, "expected 16"},
+               {"forged 2^28-element storage", forged, "out of range"}};
+  const xfeat::testing::FailFastBound bound = xfeat::testing::fail_fast_bound();
+  for (const auto& c : cases) {
+    const xfeat::testing::ChildUsage usage = xfeat::testing::run_in_child(
+        [&] { return error_of(c.bytes).find(c.reason) != std::string::npos; });
+    std::printf("%s (%zu bytes): %.1f ms CPU, %.1f MB peak RSS\n", c.name, c.bytes.size(),
+                usage.cpu_ms, usage.max_rss_bytes / 1048576.0);
+    EXPECT_TRUE(usage.succeeded) << c.name << ": " << error_of(c.bytes);
+    EXPECT_LT(usage.cpu_ms, bound.cpu_ms) << c.name;
+    EXPECT_LT(usage.max_rss_bytes, bound.max_rss_bytes) << c.name;
+  }
 }
 
 TEST(CheckpointReader, RefusesWrongLayouts) {
