@@ -17,8 +17,13 @@ target_link_libraries(xfeat_platform PUBLIC xfeat_image)
 # fuzzed upstream, and what OpenCV decodes with). A cross build links the target's multiarch
 # packages (libpng-dev:arm64 ...: scripts/install-deps.sh --cross-aarch64), which live in
 # /usr/lib/<triplet> where the cross compiler looks but CMake's sysroot-rooted search does not.
-if(CMAKE_CROSSCOMPILING AND CMAKE_LIBRARY_ARCHITECTURE)
-  set(_xfeat_target_libs NO_DEFAULT_PATH PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+if(CMAKE_CROSSCOMPILING)
+  set(_xfeat_triplet "${CMAKE_LIBRARY_ARCHITECTURE}")
+  if(NOT _xfeat_triplet)  # aarch64-linux-gnu, from the compiler itself
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -dumpmachine OUTPUT_VARIABLE _xfeat_triplet
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
+  set(_xfeat_target_libs NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH PATHS /usr/lib/${_xfeat_triplet})
 endif()
 find_path(XFEAT_PNG_INCLUDE_DIR png.h PATH_SUFFIXES libpng16)
 find_library(XFEAT_PNG_LIBRARY NAMES png16 png ${_xfeat_target_libs})

@@ -105,5 +105,30 @@ TEST(XfeatCli, UnreadableImageIsAClearErrorWithNoOutput) {
   }
 }
 
+TEST(XfeatCli, FifoDevicesAndHugeImagesAreClearErrorsAtOnce) {
+  // Issue 14: `xfeat extract FIFO` blocked forever in open(); a .png symlink to /dev/zero was read
+  // whole. Both are refused before reading; so is an image above --max-image-pixels.
+  const std::string dir = make_temp_dir("hostile_image");
+  ASSERT_EQ(run_command("mkfifo " + dir + "/fifo.png && ln -s /dev/zero " + dir + "/zero.png").exit_code, 0);
+  ASSERT_EQ(run_command("printf 'P5 64 64 255\\n' > " + dir + "/big.pgm && head -c 4096 /dev/zero >> " + dir +
+                        "/big.pgm").exit_code,
+            0);
+  const struct {
+    std::string args, reason;
+  } cases[] = {{dir + "/fifo.png", "is a FIFO, not a regular file"},
+               {dir + "/zero.png", "is a character device, not a regular file"},
+               {dir + "/big.pgm --max-image-pixels 4095", "exceeds the limit of 4095 pixels"},
+               {dir + "/big.pgm --max-image-pixels 0", "--max-image-pixels"}};
+  for (const auto& c : cases) {
+    const auto r = run_command("timeout 60 " + kXfeat + " extract " + c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.reason), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(run_command(kXfeat + " extract " + dir + "/big.pgm --max-image-pixels 4096").exit_code, 0);
+  const auto help = run_command(kXfeat + " track --help");
+  EXPECT_NE(help.out.find("--max-image-pixels N"), std::string::npos) << help.out;
+  run_command("rm -rf " + dir);
+}
+
 }  // namespace
 }  // namespace xfeat

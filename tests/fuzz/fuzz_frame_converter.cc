@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const PixelFormat format = formats[data[0] % 4];
   const int width = (data[1] | data[2] << 8) % 300 - 2;  // a few non-positive sizes too
   const int height = (data[3] | data[4] << 8) % 300 - 2;
-  const FitMode fit = data[5] % 2 ? FitMode::kCrop : FitMode::kResize;
+  const FitMode fit = data[5] % 2 ? FitMode::kCentreCrop : FitMode::kResize;
   const int dst_w = data[6] % 96 + 1, dst_h = data[7] % 96 + 1;
   FrameLayout layout;
   if (!packed_frame_layout(format, width, height, &layout)) return 0;

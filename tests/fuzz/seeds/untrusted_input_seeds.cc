@@ -6,6 +6,7 @@
 #include "platform/stream/binary_format.h"
 #include "platform/stream/jsonl_format.h"
 #include "tests/image/exif_fixture.h"
+#include "tests/image/hostile_images.h"
 #include "tests/image/jpeg_fixture.h"
 #include "tests/image/png_builder.h"
 
@@ -116,6 +117,13 @@ std::vector<Corpus> untrusted_input_corpora() {
                  {"progressive.jpg", jpeg(3, true)},
                  {"exif.jpg", jpeg_with_exif()}};
   for (const Seed& s : pnm_seeds()) image.seeds.push_back(s);
+  // Issue 14's reproducers: replayed under ASan+UBSan on every fuzzer run.
+  image.seeds.push_back({"stb_huffman_counts_past_256.jpg", testing::jpeg_huffman_counts_past_256()});
+  image.seeds.push_back({"stb_undefined_huffman_table.jpg", testing::jpeg_scan_with_undefined_huffman_table()});
+  image.seeds.push_back({"stb_palette_index_beyond_palette.png", testing::png_palette_index_beyond_palette()});
+  image.seeds.push_back({"claims_16384x16384.png", testing::png_claiming(16384, 16384, 0)});
+  image.seeds.push_back({"claims_65000x65000.jpg", testing::jpeg_claiming(65000, 65000)});
+  image.seeds.push_back({"claims_16384x16384.ppm", testing::ppm_claiming(16384, 16384)});
 
   Corpus pnm{"pnm_decode", pnm_seeds()};
 
