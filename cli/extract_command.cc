@@ -90,7 +90,7 @@ int extract_command(int argc, char** argv) {
   const std::string path = cl.positionals()[0];
   Extractor extractor(model::default_graph(), options);
   ImageFrame img;
-  s = load_image_frame(path, extractor.frame_width(), extractor.frame_height(), limits, &img);
+  s = load_image_frame(path, extractor.frame_width(), extractor.frame_height(), &img, limits);
   Features features;
   const auto t0 = std::chrono::steady_clock::now();
   if (s) s = extractor.extract(image::view_of(img.frame), features);

@@ -17,8 +17,8 @@ Status get_image_limits(const CommandLine& cl, io::ImageLimits* out) {
   return s;
 }
 
-Status load_image_frame(const std::string& path, int frame_w, int frame_h, const io::ImageLimits& limits,
-                        ImageFrame* out) {
+Status load_image_frame(const std::string& path, int frame_w, int frame_h, ImageFrame* out,
+                        const io::ImageLimits& limits) {
   image::GrayImage source;
   Status s = io::read_gray_image(path, &source, limits);
   if (!s) return s;

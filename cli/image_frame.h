@@ -17,8 +17,8 @@ struct ImageFrame {
   float to_source_x = 1.0f, to_source_y = 1.0f;  // source pixels per frame pixel
 };
 
-Status load_image_frame(const std::string& path, int frame_w, int frame_h, const io::ImageLimits& limits,
-                        ImageFrame* out);
+Status load_image_frame(const std::string& path, int frame_w, int frame_h, ImageFrame* out,
+                        const io::ImageLimits& limits = io::ImageLimits{});
 
 // --max-image-pixels N, shared by extract, match and track: its --help line and its value.
 extern const char kMaxImagePixelsHelp[];

@@ -34,7 +34,7 @@ struct ImageFeatures {
 
 Status extract_image(Extractor& extractor, const std::string& path, const io::ImageLimits& limits,
                      ImageFeatures* out) {
-  Status s = load_image_frame(path, extractor.frame_width(), extractor.frame_height(), limits, &out->image);
+  Status s = load_image_frame(path, extractor.frame_width(), extractor.frame_height(), &out->image, limits);
   if (s) s = extractor.extract(image::view_of(out->image.frame), out->features);
   return s;
 }

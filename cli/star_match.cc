@@ -18,8 +18,8 @@ int star_match_images(const std::string& path0, const std::string& path1, const 
   DenseFeatures points0(extractor.capacity()), points1(extractor.capacity());
   StarMatches matches(extractor.capacity());
   ImageFrame image0, image1;
-  Status s = load_image_frame(path0, extractor.frame_width(), extractor.frame_height(), limits, &image0);
-  if (s) s = load_image_frame(path1, extractor.frame_width(), extractor.frame_height(), limits, &image1);
+  Status s = load_image_frame(path0, extractor.frame_width(), extractor.frame_height(), &image0, limits);
+  if (s) s = load_image_frame(path1, extractor.frame_width(), extractor.frame_height(), &image1, limits);
   if (s) s = extractor.extract(image::view_of(image0.frame), &points0);
   if (s) s = extractor.extract(image::view_of(image1.frame), &points1);
   if (s) s = matcher.match(points0, points1, &matches);

@@ -67,6 +67,7 @@ TEST(HostileImages, ChildUsageSeesTheChildsOwnAllocations) {
     return block[12345] == 1;
   });
   EXPECT_TRUE(usage.succeeded);
+  if (!usage.measured) GTEST_SKIP() << "no forked child under the emulator (tests/support/child_usage.h)";
   EXPECT_GE(usage.max_rss_bytes, 96L << 20);
 }
 
