@@ -2,6 +2,7 @@
 // path of `extract` (match and track have their own files).
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "platform/io/npy.h"
@@ -110,9 +111,10 @@ TEST(XfeatCli, FifoDevicesAndHugeImagesAreClearErrorsAtOnce) {
   // whole. Both are refused before reading; so is an image above --max-image-pixels.
   const std::string dir = make_temp_dir("hostile_image");
   ASSERT_EQ(run_command("mkfifo " + dir + "/fifo.png && ln -s /dev/zero " + dir + "/zero.png").exit_code, 0);
-  ASSERT_EQ(run_command("printf 'P5 64 64 255\\n' > " + dir + "/big.pgm && head -c 4096 /dev/zero >> " + dir +
-                        "/big.pgm").exit_code,
-            0);
+  {
+    std::ofstream big(dir + "/big.pgm", std::ios::binary);
+    big << "P5 64 64 255\n" << std::string(64 * 64, '\0');
+  }
   const struct {
     std::string args, reason;
   } cases[] = {{dir + "/fifo.png", "is a FIFO, not a regular file"},
@@ -124,7 +126,8 @@ TEST(XfeatCli, FifoDevicesAndHugeImagesAreClearErrorsAtOnce) {
     EXPECT_EQ(r.exit_code, 1) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.reason), std::string::npos) << r.err;
   }
-  EXPECT_EQ(run_command(kXfeat + " extract " + dir + "/big.pgm --max-image-pixels 4096").exit_code, 0);
+  const auto at_limit = run_command(kXfeat + " extract " + dir + "/big.pgm --max-image-pixels 4096");
+  EXPECT_EQ(at_limit.exit_code, 0) << at_limit.err;
   const auto help = run_command(kXfeat + " track --help");
   EXPECT_NE(help.out.find("--max-image-pixels N"), std::string::npos) << help.out;
   run_command("rm -rf " + dir);
