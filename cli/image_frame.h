@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "cli/command_line.h"
+#include "xfeat/image_limits.h"
 #include "xfeat/gray_image.h"
 #include "xfeat/status.h"
 
@@ -15,6 +17,12 @@ struct ImageFrame {
   float to_source_x = 1.0f, to_source_y = 1.0f;  // source pixels per frame pixel
 };
 
-Status load_image_frame(const std::string& path, int frame_w, int frame_h, ImageFrame* out);
+Status load_image_frame(const std::string& path, int frame_w, int frame_h, ImageFrame* out,
+                        const io::ImageLimits& limits = io::ImageLimits{});
+
+// --max-image-pixels N, shared by extract, match and track: its --help line and its value.
+extern const char kMaxImagePixelsHelp[];
+inline constexpr OptionSpec kMaxImagePixelsOption = {"--max-image-pixels", true};
+Status get_image_limits(const CommandLine& cl, io::ImageLimits* out);
 
 }  // namespace xfeat::cli

@@ -8,6 +8,7 @@
 
 #include "cli/command_line.h"
 #include "cli/commands.h"
+#include "cli/image_frame.h"
 #include "xfeat/pipeline.h"
 #include "pipeline/stop_signals.h"
 #include "platform/capture/v4l2_device_list.h"
@@ -19,7 +20,7 @@ constexpr char kHelp[] =
     "usage: xfeat track [--source URI] [--out -|FILE|tcp://HOST:PORT] [--format jsonl|bin]\n"
     "                   [--draw DIR] [--reference-frame N [--star]] [--max-frames N] [--top-k N]\n"
     "                   [--min-cossim C] [--verify none|homography|fundamental] [--source-timeout S]\n"
-    "                   [--quiet]\n"
+    "                   [--quiet] [--max-image-pixels N]\n"
     "\n"
     "Extracts XFeat features from every frame, matches each frame to the previous one (or to a\n"
     "reference frame) and streams the tracked matches (docs/stream-format.md).\n"
@@ -86,15 +87,18 @@ int track_command(int argc, char** argv) {
                       {{"--source", true}, {"--out", true}, {"--format", true}, {"--draw", true},
                        {"--reference-frame", true}, {"--star", false}, {"--max-frames", true}, {"--top-k", true},
                        {"--min-cossim", true}, {"--verify", true}, {"--source-timeout", true}, {"--quiet", false},
+                       kMaxImagePixelsOption,
                        {"--help", false}});
   if (s && cl.has("--help")) {
-    std::fputs(kHelp, stdout);
+    std::fputs((std::string(kHelp) + kMaxImagePixelsHelp).c_str(), stdout);
     return 0;
   }
   ExtractorOptions ex_options;
   TrackerOptions tr_options;
   int reference_frame = -1, max_frames = 0;
   if (s) s = parse_options(cl, &ex_options, &tr_options, &reference_frame, &max_frames);
+  capture::SourceOptions source_options;
+  if (s) s = get_image_limits(cl, &source_options.image_limits);
   stream::StreamFormat format = stream::StreamFormat::kJsonl;
   const std::string format_name = cl.get("--format", "jsonl");
   if (s && format_name == "bin")
@@ -115,6 +119,7 @@ int track_command(int argc, char** argv) {
 
   TrackSessionOptions options;
   options.source = source_uri;
+  options.source_options = source_options;
   options.sink = cl.get("--out", "-");
   options.format = format;
   options.draw_dir = cl.get("--draw");

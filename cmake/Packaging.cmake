@@ -36,10 +36,11 @@ set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE ${_deb_arch})  # explicit: dpkg --print-ar
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 if(CMAKE_CROSSCOMPILING)
   # dpkg-shlibdeps cannot read the target's libraries: what the cross-built programs link.
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1 (>= 3.0)")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1 (>= 3.0), libpng16-16 (>= 1.6), libjpeg62-turbo (>= 2.1)")
 else()
-  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # from the ELF files: libc, libstdc++, libstb, libcamera, ...
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # from the ELF files: libc, libstdc++, libpng, libjpeg, libcamera, ...
 endif()
 # Building programs against the package (find_package, pkg-config) needs the link-time files.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libstb-dev, pkg-config")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libpng-dev, libjpeg62-turbo-dev, pkg-config")
 include(CPack)

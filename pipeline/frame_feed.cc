@@ -9,17 +9,18 @@ namespace {
 constexpr int kCameraErrorMarginMs = 1000;
 }  // namespace
 
-Status FrameFeed::open(const std::string& uri, int w, int h, int timeout_ms) {
+Status FrameFeed::open(const std::string& uri, int w, int h, const capture::SourceOptions& options,
+                       int timeout_ms) {
   timeout_ms_ = timeout_ms;
   capture::FrameSourceUri parsed;
   Status s = capture::parse_frame_source_uri(uri, &parsed);
-  if (s) s = capture::open_frame_source(uri, w, h, &source_);
+  if (s) s = capture::open_frame_source(uri, w, h, &source_, options);
   live_ = parsed.kind == capture::SourceKind::kV4l2 || parsed.kind == capture::SourceKind::kLibcamera;
   if (!s) return s;
   if (live_) {
-    capture::CaptureThread::Options options;
-    options.source_timeout_ms = timeout_ms;
-    thread_ = std::make_unique<capture::CaptureThread>(*source_, options);
+    capture::CaptureThread::Options thread_options;
+    thread_options.source_timeout_ms = timeout_ms;
+    thread_ = std::make_unique<capture::CaptureThread>(*source_, thread_options);
     return thread_->start();
   }
   return source_->start();

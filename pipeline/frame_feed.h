@@ -9,6 +9,7 @@
 
 #include "platform/capture/capture_thread.h"
 #include "xfeat/frame_source.h"
+#include "xfeat/open_frame_source.h"
 #include "xfeat/status.h"
 
 namespace xfeat {
@@ -17,9 +18,10 @@ class FrameFeed {
  public:
   static constexpr int kDefaultTimeoutMs = 5000;
 
-  // Opens `uri` for frames fitted to w x h and starts it. No frame for timeout_ms is an error
-  // (the source has stalled).
-  Status open(const std::string& uri, int w, int h, int timeout_ms = kDefaultTimeoutMs);
+  // Opens `uri` for frames fitted to w x h and starts it with `options` (fit, camera buffers,
+  // image limits). No frame for timeout_ms is an error (the source has stalled).
+  Status open(const std::string& uri, int w, int h, const capture::SourceOptions& options = {},
+              int timeout_ms = kDefaultTimeoutMs);
   // The next frame; end_of_stream is set at the end of a file source, and once a stop was
   // requested (platform/capture/wait_interrupt.h).
   Status next(capture::CapturedFrame* frame);

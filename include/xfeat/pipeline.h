@@ -32,6 +32,7 @@ namespace xfeat {
 
 struct TrackSessionOptions {
   std::string source;                 // frame source URI (images:DIR, raw:..., v4l2:..., libcamera)
+  capture::SourceOptions source_options;  // fit, camera buffers, image limits (--max-image-pixels)
   std::string sink = "-";             // -, a file, or tcp://HOST:PORT
   stream::StreamFormat format = stream::StreamFormat::kJsonl;
   std::string draw_dir;               // a PNG per frame with track trails, when not empty

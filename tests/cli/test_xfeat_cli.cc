@@ -2,6 +2,7 @@
 // path of `extract` (match and track have their own files).
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "platform/io/npy.h"
@@ -103,6 +104,33 @@ TEST(XfeatCli, UnreadableImageIsAClearErrorWithNoOutput) {
     EXPECT_NE(r.err.find(input), std::string::npos) << "the message names the file: " << r.err;
     EXPECT_EQ(run_command("test -e " + out).exit_code, 1) << "no output directory for a failed extract";
   }
+}
+
+TEST(XfeatCli, FifoDevicesAndHugeImagesAreClearErrorsAtOnce) {
+  // Issue 14: `xfeat extract FIFO` blocked forever in open(); a .png symlink to /dev/zero was read
+  // whole. Both are refused before reading; so is an image above --max-image-pixels.
+  const std::string dir = make_temp_dir("hostile_image");
+  ASSERT_EQ(run_command("mkfifo " + dir + "/fifo.png && ln -s /dev/zero " + dir + "/zero.png").exit_code, 0);
+  {
+    std::ofstream big(dir + "/big.pgm", std::ios::binary);
+    big << "P5 64 64 255\n" << std::string(64 * 64, '\0');
+  }
+  const struct {
+    std::string args, reason;
+  } cases[] = {{dir + "/fifo.png", "is a FIFO, not a regular file"},
+               {dir + "/zero.png", "is a character device, not a regular file"},
+               {dir + "/big.pgm --max-image-pixels 4095", "exceeds the limit of 4095 pixels"},
+               {dir + "/big.pgm --max-image-pixels 0", "--max-image-pixels"}};
+  for (const auto& c : cases) {
+    const auto r = run_command("timeout 60 " + kXfeat + " extract " + c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.reason), std::string::npos) << r.err;
+  }
+  const auto at_limit = run_command(kXfeat + " extract " + dir + "/big.pgm --max-image-pixels 4096");
+  EXPECT_EQ(at_limit.exit_code, 0) << at_limit.err;
+  const auto help = run_command(kXfeat + " track --help");
+  EXPECT_NE(help.out.find("--max-image-pixels N"), std::string::npos) << help.out;
+  run_command("rm -rf " + dir);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // read_gray_image / write_pgm / write_png_rgb: round trips, OpenCV's grey rules per format with
 // hand-computed pixels, and every error path naming the file.
 #include <gtest/gtest.h>
-#include <stb_image_write.h>  // makes the JPEG fixture
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,6 +13,8 @@
 
 #include "platform/io/exif_orientation.h"
 #include "platform/io/image_file.h"
+#include "tests/image/exif_fixture.h"
+#include "tests/image/jpeg_fixture.h"
 #include "tests/image/png_builder.h"
 
 namespace xfeat::io {
@@ -178,72 +179,16 @@ TEST(ImageFile, ExifOrientationTurnsImageUpright) {
   }
 }
 
-// The orientation parser only walks marker segments, so a header-only stream is enough for it:
-// SOI, APP0, APP1 "Exif" with a one-entry IFD0, SOS, EOI.
-Bytes jpeg_header_with_orientation(int orientation, bool little_endian) {
-  Bytes tiff = little_endian ? Bytes{'I',
-                                     'I',
-                                     42,
-                                     0,
-                                     8,
-                                     0,
-                                     0,
-                                     0,
-                                     1,
-                                     0,
-                                     0x12,
-                                     0x01,
-                                     3,
-                                     0,
-                                     1,
-                                     0,
-                                     0,
-                                     0,
-                                     uint8_t(orientation),
-                                     0,
-                                     0,
-                                     0,
-                                     0,
-                                     0,
-                                     0,
-                                     0}
-                             : Bytes{'M',  'M',  0, 42, 0, 0, 0, 8, 0, 1,
-                                     0x01, 0x12, 0, 3,  0, 0, 0, 1, 0, uint8_t(orientation),
-                                     0,    0,    0, 0,  0, 0};
-  const size_t length = 2 + 6 + tiff.size();  // length field, "Exif\0\0", TIFF
-  Bytes jpeg = {0xFF,
-                0xD8,
-                0xFF,
-                0xE0,
-                0,
-                4,
-                0,
-                0,  // SOI, a tiny APP0 first
-                0xFF,
-                0xE1,
-                uint8_t(length >> 8),
-                uint8_t(length),
-                'E',
-                'x',
-                'i',
-                'f',
-                0,
-                0};
-  append(&jpeg, tiff);
-  append(&jpeg, {0xFF, 0xDA, 0, 2, 0xFF, 0xD9});
-  return jpeg;
-}
-
 TEST(ImageFile, ExifOrientationIsParsedInBothByteOrders) {
   for (int o = 1; o <= 8; ++o) {
-    const Bytes le = jpeg_header_with_orientation(o, true);
-    const Bytes be = jpeg_header_with_orientation(o, false);
+    const Bytes le = testing::jpeg_header_with_orientation(o, true);
+    const Bytes be = testing::jpeg_header_with_orientation(o, false);
     EXPECT_EQ(jpeg_exif_orientation(le.data(), le.size()), o);
     EXPECT_EQ(jpeg_exif_orientation(be.data(), be.size()), o);
   }
   const Bytes no_exif = {0xFF, 0xD8, 0xFF, 0xDA, 0, 2, 0xFF, 0xD9};
   EXPECT_EQ(jpeg_exif_orientation(no_exif.data(), no_exif.size()), 1);
-  Bytes cut = jpeg_header_with_orientation(6, true);
+  Bytes cut = testing::jpeg_header_with_orientation(6, true);
   cut.resize(20);  // segment length runs past the end
   EXPECT_EQ(jpeg_exif_orientation(cut.data(), cut.size()), 1);
 }
@@ -256,12 +201,7 @@ TEST(ImageFile, JpegReadsLumaAndAppliesOrientation) {
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 16; ++x)
       for (int c = 0; c < 3; ++c) rgb[(y * w + x) * 3 + c] = 0;
-  Bytes jpeg;
-  auto collect = [](void* context, void* data, int size) {
-    auto* out = static_cast<Bytes*>(context);
-    out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
-  };
-  ASSERT_NE(stbi_write_jpg_to_func(collect, &jpeg, w, h, 3, rgb.data(), 100), 0);
+  const Bytes jpeg = testing::encode_jpeg(rgb.data(), w, h, 3, 100);
 
   const std::string path = temp_path("photo.jpg");
   write_bytes(path, jpeg);
@@ -273,7 +213,7 @@ TEST(ImageFile, JpegReadsLumaAndAppliesOrientation) {
 
   // Splice the APP1 segment of the header-only stream (after its SOI and tiny APP0, before SOS
   // and EOI) in right after the real JPEG's SOI.
-  const Bytes exif = jpeg_header_with_orientation(6, true);
+  const Bytes exif = testing::jpeg_header_with_orientation(6, true);
   const Bytes app1(exif.begin() + 8, exif.end() - 6);
   Bytes rotated = {jpeg[0], jpeg[1]};
   append(&rotated, app1);
