@@ -106,7 +106,7 @@ int track_command(int argc, char** argv) {
   else if (s && format_name != "jsonl")
     s = Status::error("--format takes jsonl or bin, got '%s'", format_name.c_str());
   if (s && !cl.positionals().empty()) s = Status::error("track takes no positional arguments (see --help)");
-  float source_timeout_s = FrameFeed::kDefaultTimeoutMs / 1000.0f;
+  float source_timeout_s = capture::kDefaultSourceTimeoutMs / 1000.0f;
   if (s) s = cl.get_float("--source-timeout", source_timeout_s, 0.001f, 1e6f, &source_timeout_s);
   std::string source_uri = cl.get("--source");
   if (s && source_uri.empty()) {

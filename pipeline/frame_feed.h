@@ -16,12 +16,10 @@ namespace xfeat {
 
 class FrameFeed {
  public:
-  static constexpr int kDefaultTimeoutMs = 5000;
-
   // Opens `uri` for frames fitted to w x h and starts it with `options` (fit, camera buffers,
   // image limits). No frame for timeout_ms is an error (the source has stalled).
   Status open(const std::string& uri, int w, int h, const capture::SourceOptions& options = {},
-              int timeout_ms = kDefaultTimeoutMs);
+              int timeout_ms = capture::kDefaultSourceTimeoutMs);
   // The next frame; end_of_stream is set at the end of a file source, and once a stop was
   // requested (platform/capture/wait_interrupt.h).
   Status next(capture::CapturedFrame* frame);
@@ -37,7 +35,7 @@ class FrameFeed {
   std::unique_ptr<capture::FrameSource> source_;
   std::unique_ptr<capture::CaptureThread> thread_;
   bool live_ = false;
-  int timeout_ms_ = kDefaultTimeoutMs;
+  int timeout_ms_ = capture::kDefaultSourceTimeoutMs;
 };
 
 }  // namespace xfeat

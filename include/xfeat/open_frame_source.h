@@ -14,6 +14,9 @@ namespace xfeat::capture {
 
 class V4l2Device;  // platform/capture/v4l2_device.h: the kernel interface, which tests replace
 
+// No frame for this long means the source has stalled (an error); --source-timeout changes it.
+constexpr int kDefaultSourceTimeoutMs = 5000;
+
 struct SourceOptions {
   FitMode fit = FitMode::kResize;  // how frames of another size or aspect become frame_w x frame_h
   int buffer_count = 4;            // camera buffers (v4l2, libcamera); at least 3 are used

@@ -23,6 +23,7 @@
 #include "xfeat/frame_fit.h"
 #include "xfeat/gray_image.h"
 #include "xfeat/match_sink.h"
+#include "xfeat/open_frame_source.h"
 #include "xfeat/status.h"
 #include "xfeat/stream_format.h"
 #include "xfeat/track_frame.h"
@@ -41,7 +42,7 @@ struct TrackSessionOptions {
   int reference_frame = -1;           // >= 0: match every frame to this one
   bool star = false;                  // XFeat* semi-dense matches to the reference frame
   uint64_t max_frames = 0;            // 0: until the source ends
-  int source_timeout_ms = 5000;       // no frame for this long: the source stalled (an error)
+  int source_timeout_ms = capture::kDefaultSourceTimeoutMs;  // no frame for this long: the source stalled
 };
 
 // What a tracked frame looks like to an observer, valid during the call only.
