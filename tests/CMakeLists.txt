@@ -54,7 +54,7 @@ endfunction()
 
 # codegen, planner and the fuzzers test the host generator, which cross builds do not build.
 set(_host_only codegen planner fuzz)
-foreach(area codegen planner kernels postprocess image runtime match star track stream capture platform golden cli fuzz)
+foreach(area codegen planner kernels postprocess image runtime match star track stream capture platform view golden cli fuzz)
   if(CMAKE_CROSSCOMPILING AND area IN_LIST _host_only)
     continue()
   endif()

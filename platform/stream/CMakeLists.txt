@@ -11,6 +11,7 @@ add_library(xfeat_stream STATIC
   sink_log.cc
   sink_uri.cc
   fd_sink.cc
+  listen_socket.cc
   tcp_sink.cc
   open_sink.cc)
 target_include_directories(xfeat_stream PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <new>
 
+#include "platform/stream/listen_socket.h"
 #include "platform/stream/sink_log.h"
 
 namespace xfeat::stream {
@@ -76,62 +77,14 @@ Status TcpSink::open(const std::string& uri, const std::string& host, int port,
                          options.queue_bytes);
   }
 
-  addrinfo hints = {};
-  hints.ai_family = AF_UNSPEC;
-  hints.ai_socktype = SOCK_STREAM;
-  hints.ai_flags = AI_PASSIVE | AI_NUMERICSERV;
-  char port_text[8];
-  std::snprintf(port_text, sizeof port_text, "%d", port);
-  addrinfo* addresses = nullptr;
-  const int gai = getaddrinfo(host.c_str(), port_text, &hints, &addresses);
-  if (gai != 0) {
-    return Status::error("match sink '%s': cannot resolve host '%s': %s", uri.c_str(),
-                         host.c_str(), gai_strerror(gai));
-  }
-
-  // The first address that binds wins ("localhost" may give ::1 and 127.0.0.1).
-  int fd = -1;
-  int error = 0;
-  const char* failed_call = "socket";
-  for (addrinfo* a = addresses; a != nullptr && fd < 0; a = a->ai_next) {
-    fd = ::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol);
-    if (fd < 0) {
-      error = errno, failed_call = "socket";
-      continue;
-    }
-    const int one = 1;
-    // Restarting the tracker must not wait for the previous run's TIME_WAIT connections.
-    setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-    if (::bind(fd, a->ai_addr, a->ai_addrlen) != 0) {
-      error = errno, failed_call = "bind";
-    } else if (::listen(fd, kListenBacklog) != 0) {
-      error = errno, failed_call = "listen";
-    } else {
-      break;
-    }
-    ::close(fd);
-    fd = -1;
-  }
-  freeaddrinfo(addresses);
-  if (fd < 0) {
-    return Status::error("match sink '%s': cannot listen on %s:%d (%s: %s)", uri.c_str(),
-                         host.c_str(), port, failed_call, std::strerror(error));
-  }
-
+  stream::ListenSocket listening;
+  const std::string what = "match sink '" + uri + "'";
+  Status s = listen_on(host, port, kListenBacklog, what.c_str(), "tcp", &listening);
+  if (!s) return s;
   std::unique_ptr<TcpSink> sink(new TcpSink(uri, options));
-  sink->listen_fd_ = fd;
-  sockaddr_storage bound = {};
-  socklen_t bound_size = sizeof bound;
-  if (getsockname(fd, reinterpret_cast<sockaddr*>(&bound), &bound_size) != 0) {
-    return Status::error("match sink '%s': getsockname failed: %s", uri.c_str(),
-                         std::strerror(errno));
-  }
-  sink->port_ = ntohs(bound.ss_family == AF_INET6
-                          ? reinterpret_cast<const sockaddr_in6&>(bound).sin6_port
-                          : reinterpret_cast<const sockaddr_in&>(bound).sin_port);
-  const bool ipv6_literal = host.find(':') != std::string::npos;
-  sink->bound_uri_ = "tcp://" + (ipv6_literal ? "[" + host + "]" : host) + ":" +
-                     std::to_string(sink->port_);
+  sink->listen_fd_ = listening.fd;
+  sink->port_ = listening.port;
+  sink->bound_uri_ = listening.url;
 
   // Every queue exists from the start, so a client connecting later costs no allocation.
   const size_t clients = static_cast<size_t>(options.max_clients);
