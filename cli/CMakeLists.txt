@@ -12,4 +12,4 @@ add_executable(xfeat
   track_command.cc
   devices_command.cc)
 target_link_libraries(xfeat PRIVATE
-  xfeat_cli_support xfeat_pipeline xfeat_bench xfeat_runtime xfeat_star xfeat_model xfeat_platform xfeat_capture xfeat_stream)
+  xfeat_cli_support xfeat_pipeline xfeat_live_view xfeat_bench xfeat_runtime xfeat_star xfeat_model xfeat_platform xfeat_capture xfeat_stream)

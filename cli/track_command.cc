@@ -5,6 +5,7 @@
 
 #include "cli/command_line.h"
 #include "cli/commands.h"
+#include "pipeline/live_view.h"
 #include "pipeline/track_session.h"
 #include "platform/capture/v4l2_device_list.h"
 
@@ -41,6 +42,13 @@ constexpr char kHelp[] =
     "  --min-cossim C   minimum descriptor similarity of a match (default none; 0.82 in reference mode)\n"
     "  --verify G       flag inliers by a RANSAC homography or fundamental matrix (default none)\n"
     "  --quiet          no progress lines on stderr, only the final summary\n"
+    "  --view HOST:PORT serve a live view at http://HOST:PORT/: the frame with track trails, FPS,\n"
+    "                   latency and counters, in any browser (README, \"Live view\"). HOST defaults\n"
+    "                   to 127.0.0.1; 0.0.0.0 serves every interface. A slow browser loses view frames\n"
+    "                   (counted), never tracking frames; at most 8 viewers\n"
+    "  --view-fps N     view frames per second sent to browsers (default 10, 1..60)\n"
+    "  --loop           file sources: start over at the end (until --max-frames or a signal)\n"
+    "  --fps F          file sources: read at most F frames per second (default: as fast as tracking)\n"
     "Frames of another size are resized to the graph's frame size; coordinates in the stream are\n"
     "in the source frame's pixels.\n";
 
@@ -74,7 +82,8 @@ int track_command(int argc, char** argv) {
   Status s = cl.parse(argc, argv,
                       {{"--source", true}, {"--out", true}, {"--format", true}, {"--draw", true},
                        {"--reference-frame", true}, {"--star", false}, {"--max-frames", true}, {"--top-k", true},
-                       {"--min-cossim", true}, {"--verify", true}, {"--quiet", false}, {"--help", false}});
+                       {"--min-cossim", true}, {"--verify", true}, {"--quiet", false}, {"--view", true},
+                       {"--view-fps", true}, {"--loop", false}, {"--fps", true}, {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -97,6 +106,12 @@ int track_command(int argc, char** argv) {
       s = Status::error("no --source given and no V4L2 camera found; try --source images:DIR (see --help)");
     source_uri = "v4l2:" + camera;
   }
+  view::ViewOptions view_options;
+  if (s && cl.has("--view")) s = view::parse_view_address(cl.get("--view"), &view_options);
+  if (s) s = cl.get_int("--view-fps", view_options.fps, 1, 60, &view_options.fps);
+  if (s && cl.has("--view-fps") && !cl.has("--view")) s = Status::error("--view-fps needs --view HOST:PORT");
+  float pace_fps = 0;
+  if (s) s = cl.get_float("--fps", 0.0f, 0.01f, 1000.0f, &pace_fps);
   if (!s) return fail("track", s);
 
   TrackSessionOptions options;
@@ -109,12 +124,24 @@ int track_command(int argc, char** argv) {
   options.reference_frame = reference_frame;
   options.star = cl.has("--star");
   options.max_frames = static_cast<uint64_t>(max_frames);
+  options.loop = cl.has("--loop");
+  options.pace_fps = pace_fps;
   TrackSession session;
   s = session.open(options);
   if (!s) return fail("track", s);
+  LiveView live_view;
+  if (cl.has("--view")) {
+    s = live_view.start(view_options, session, reference_frame >= 0);
+    if (!s) {
+      session.close();
+      return fail("track", s);
+    }
+    session.add_observer(&live_view);
+  }
   const bool quiet = cl.has("--quiet");
   if (!quiet)
     std::fprintf(stderr, "xfeat track: %s -> %s (%s)\n", session.source_name(), session.sink_name(), format_name.c_str());
+  if (cl.has("--view")) std::fprintf(stderr, "xfeat track: live view at %s\n", live_view.url());
 
   auto last_progress = std::chrono::steady_clock::now();
   while (s && !session.done()) {
@@ -129,6 +156,7 @@ int track_command(int argc, char** argv) {
   }
   const Status closed = session.close();
   if (s && !closed) s = closed;
+  live_view.stop();
 
   const TrackSummary& sum = session.summary();
   std::fprintf(stderr,
@@ -142,6 +170,7 @@ int track_command(int argc, char** argv) {
     std::fprintf(stderr, "  client %d %s: %llu sent, %llu lost\n", sum.sink.clients[c].id, sum.sink.clients[c].peer,
                  static_cast<unsigned long long>(sum.sink.clients[c].frames_sent),
                  static_cast<unsigned long long>(sum.sink.clients[c].frames_dropped));
+  live_view.print_summary(stderr);
   if (!s) return fail("track", s);
   return 0;
 }

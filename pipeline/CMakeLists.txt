@@ -9,3 +9,7 @@ add_library(xfeat_pipeline STATIC
 target_include_directories(xfeat_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(xfeat_pipeline PUBLIC
   xfeat_runtime xfeat_star xfeat_model xfeat_platform xfeat_capture xfeat_stream)
+
+# `--view`: the session's frames to the live view's HTTP server (platform/view).
+add_library(xfeat_live_view STATIC live_view.cc)
+target_link_libraries(xfeat_live_view PUBLIC xfeat_pipeline xfeat_view)

@@ -29,6 +29,13 @@ void FrameFeed::release(const capture::CapturedFrame& frame) {
   if (live_) thread_->release(frame);
 }
 
+Status FrameFeed::rewind(capture::CapturedFrame* frame) {
+  if (live_) return Status::error("a camera cannot start over");
+  source_->stop();
+  Status s = source_->start();
+  return s ? next(frame) : s;
+}
+
 void FrameFeed::stop() {
   if (thread_) thread_->stop();
   if (source_) source_->stop();

@@ -21,6 +21,9 @@ class FrameFeed {
   Status next(capture::CapturedFrame* frame);
   // Gives a frame from next() back (cameras reuse its slot).
   void release(const capture::CapturedFrame& frame);
+  // File sources: starts over at the first frame and reads it into *frame (--loop). A source that
+  // cannot start over (a pipe) gives end of stream again.
+  Status rewind(capture::CapturedFrame* frame);
   void stop();
 
   bool live() const { return live_; }       // a camera: frames carry capture timestamps

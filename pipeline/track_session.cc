@@ -1,6 +1,7 @@
 #include "pipeline/track_session.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 
@@ -57,6 +58,11 @@ bool TrackSession::done() const {
 
 Status TrackSession::step() {
   if (done()) return Status::ok();
+  if (options_.pace_fps > 0 && !feed_.live()) {
+    const int64_t due_us = start_us_ + static_cast<int64_t>(index_ * 1e6 / options_.pace_fps);
+    const int64_t wait_us = due_us - capture::monotonic_us();
+    if (wait_us > 0) ::usleep(static_cast<useconds_t>(wait_us));
+  }
   const int64_t got_us = capture::monotonic_us();
   const int reference = options_.reference_frame;
   Status s;
@@ -95,6 +101,7 @@ Status TrackSession::step() {
                     (options_.max_frames > 0 && index_ >= options_.max_frames);
   if (s && !stop) {
     s = feed_.next(&frame_);
+    if (s && frame_.end_of_stream && options_.loop && !feed_.live()) s = feed_.rewind(&frame_);
     have_frame_ = static_cast<bool>(s);
   }
   return s;

@@ -39,6 +39,10 @@ struct TrackSessionOptions {
   int reference_frame = -1;           // >= 0: match every frame to this one
   bool star = false;                  // XFeat* semi-dense matches to the reference frame
   uint64_t max_frames = 0;            // 0: until the source ends
+  // File sources (a looping, paced demo or test): start over at the end, and read at most
+  // pace_fps frames per second (0: as fast as tracking goes). Cameras keep their own rate.
+  bool loop = false;
+  double pace_fps = 0;
 };
 
 // What a tracked frame looks like to an observer, valid during the call only.
@@ -96,6 +100,7 @@ class TrackSession {
   const char* sink_name() const { return sink_ ? sink_->uri() : "?"; }
   int frame_width() const { return pipeline_ ? pipeline_->frame_width() : 0; }
   int frame_height() const { return pipeline_ ? pipeline_->frame_height() : 0; }
+  int capacity() const { return pipeline_ ? pipeline_->capacity() : 0; }  // most points in one frame
   // Tracks in the last frame, and frames per second so far (progress lines).
   int last_count() const { return out_ ? out_->count : 0; }
   double fps_so_far() const;
