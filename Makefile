@@ -6,7 +6,7 @@ XFEAT_SHARED ?= $(abspath ../shared)
 WERROR ?= $(if $(filter true 1,$(CI)),ON,OFF)
 CMAKE_ARGS ?=
 
-.PHONY: deps configure build demo test test-aarch64 bench clean
+.PHONY: deps configure build demo test test-aarch64 test-browser bench clean
 
 deps:
 	scripts/install-deps.sh
@@ -35,6 +35,16 @@ test-aarch64: configure
 	scripts/install-deps.sh --cross-aarch64
 	HOST_BUILD=$(BUILD) CROSS_BUILD=$(CROSS_BUILD) WERROR=$(WERROR) XFEAT_SHARED=$(XFEAT_SHARED) \
 	  scripts/test-aarch64.sh
+
+# The live view in a real browser: Debian's chromium, headless, driven by puppeteer-core from
+# tests/browser (npm ci: the locked versions; no browser is downloaded). Saves a screenshot.
+BROWSER_TESTS = tests/browser
+$(BROWSER_TESTS)/node_modules/.package-lock.json: $(BROWSER_TESTS)/package-lock.json
+	cd $(BROWSER_TESTS) && npm ci --no-audit --no-fund
+
+test-browser: build $(BROWSER_TESTS)/node_modules/.package-lock.json
+	XFEAT_SHARED=$(XFEAT_SHARED) node $(BROWSER_TESTS)/live_view_test.js --xfeat $(BUILD)/bin/xfeat \
+	  --screenshot $(BUILD)/live_view.png
 
 bench: build
 	$(BUILD)/bin/xfeat bench --frames 50

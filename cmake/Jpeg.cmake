@@ -17,7 +17,9 @@ set(_triple "${CMAKE_LIBRARY_ARCHITECTURE}")
 if(NOT _triple)
   set(_triple "${CMAKE_SYSTEM_PROCESSOR}-linux-gnu")
 endif()
-find_library(XFEAT_JPEG_LIBRARY NAMES jpeg PATHS /usr/lib/${_triple} NO_CMAKE_FIND_ROOT_PATH)
+# The static library: the board's binary then needs no libjpeg of its own, and the emulated tests
+# need no loader path into /usr/lib/<triple>.
+find_library(XFEAT_JPEG_LIBRARY NAMES libjpeg.a jpeg PATHS /usr/lib/${_triple} NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH)
 find_file(XFEAT_JPEG_CONFIG jconfig.h PATHS /usr/include/${_triple} NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH)
 if(NOT XFEAT_JPEG_LIBRARY OR NOT XFEAT_JPEG_CONFIG OR NOT EXISTS /usr/include/jpeglib.h)
   message(FATAL_ERROR "libjpeg-turbo for ${_triple} not found: scripts/install-deps.sh --cross-aarch64 "

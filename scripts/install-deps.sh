@@ -16,6 +16,8 @@ packages=(
   libonnx-dev libprotobuf-dev protobuf-compiler   # codegen: ONNX exports
   libstb-dev                        # PGM/PNG/JPEG reading and PNG writing
   libeigen3-dev                     # geometry (matching and tracking)
+  libjpeg62-turbo-dev               # live view: frames to the browser as JPEG
+  chromium nodejs npm               # live view's browser test (make test-browser)
   libcamera-dev                     # libcamera frame source (Raspberry Pi camera modules)
   python3 python3-numpy             # test fixtures and the evaluation scripts
 )
@@ -24,6 +26,7 @@ cross_aarch64=(
   g++-aarch64-linux-gnu             # cross compiler, with libc6-dev-arm64-cross and libstdc++ for arm64
   qemu-user                         # qemu-aarch64: ctest's emulator in the cross build
   googletest                        # GoogleTest sources (/usr/src/googletest), built for the target
+  libjpeg62-turbo-dev:arm64         # libjpeg-turbo for the target (multiarch: dpkg --add-architecture arm64)
 )
 
 with_reference=0
@@ -43,6 +46,11 @@ sudo=""
 if [ "$(id -u)" != 0 ]; then
   command -v sudo >/dev/null || { echo "install-deps.sh: run as root or install sudo" >&2; exit 1; }
   sudo=sudo
+fi
+
+# The target's libraries come from Debian's multiarch packages (name:arm64).
+if [ "$with_cross" = 1 ] && ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  $sudo dpkg --add-architecture arm64
 fi
 
 missing=()

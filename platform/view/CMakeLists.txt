@@ -13,13 +13,12 @@ add_custom_command(OUTPUT ${page_cc}
   DEPENDS ${page_source} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the live view page")
 
-# The request parser alone: what the fuzzer links.
-add_library(xfeat_http_request STATIC http_request.cc)
+# The request parser and the routes alone: what the fuzzer links (tests/fuzz).
+add_library(xfeat_http_request STATIC http_request.cc view_routes.cc)
 target_include_directories(xfeat_http_request PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(xfeat_view STATIC
   http_response.cc
-  view_routes.cc
   jpeg_encoder.cc
   view_feed.cc
   view_stats.cc

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds the weight-reader fuzzers (checkpoint, ONNX, pickle) with clang (libFuzzer + ASan +
-# UBSan) and runs each for SECONDS on freshly generated seed corpora.
+# Builds the weight-reader fuzzers (checkpoint, ONNX, pickle) and the live view's request parser
+# (http_request) with clang (libFuzzer + ASan + UBSan) and runs each for SECONDS on freshly
+# generated seed corpora.
 #
 #   tests/fuzz/run_fuzzers.sh [SECONDS [BUILD_DIR]]
 #
@@ -50,7 +51,7 @@ mkdir -p "$build/fuzz-artifacts"
 "$build/bin/xfeat_write_fuzz_seeds" "$corpora"
 
 status=0
-for reader in checkpoint_reader onnx_reader pickle_reader; do
+for reader in checkpoint_reader onnx_reader pickle_reader http_request; do
   echo "== fuzz_${reader}: ${seconds}s, max_len ${max_len}, seeds: $(ls "$corpora/$reader" | wc -l)"
   if ! "$build/bin/fuzz_${reader}" "$corpora/$reader" \
       -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \

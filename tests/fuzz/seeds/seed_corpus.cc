@@ -1,5 +1,6 @@
 #include "tests/fuzz/seeds/seed_corpus.h"
 
+#include "tests/fuzz/seeds/http_request_seeds.h"
 #include "tests/fuzz/seeds/onnx_model_builder.h"
 #include "tests/fuzz/seeds/pickle_writer.h"
 #include "tests/fuzz/seeds/tiny_checkpoint.h"
@@ -69,7 +70,7 @@ std::vector<Corpus> seed_corpora() {
   pickle.seeds.push_back({"state_dict_protocol4.pkl", p4});
   pickle.seeds.push_back({"all_opcode_families.pkl", all_opcode_families()});
 
-  return {checkpoint, onnx, pickle};
+  return {checkpoint, onnx, pickle, http_request_corpus()};
 }
 
 }  // namespace xfeat::fuzz

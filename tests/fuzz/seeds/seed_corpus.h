@@ -18,7 +18,7 @@ struct Corpus {
   std::vector<Seed> seeds;
 };
 
-// One corpus per fuzz target: checkpoint_reader, onnx_reader, pickle_reader.
+// One corpus per fuzz target: checkpoint_reader, onnx_reader, pickle_reader, http_request.
 std::vector<Corpus> seed_corpora();
 
 }  // namespace xfeat::fuzz
