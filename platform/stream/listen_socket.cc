@@ -67,4 +67,19 @@ Status listen_on(const std::string& host, int port, int backlog, const char* wha
   return Status::ok();
 }
 
+void format_socket_address(const sockaddr_storage& addr, char* out, size_t cap) {
+  char host[INET6_ADDRSTRLEN] = "?";
+  if (addr.ss_family == AF_INET) {
+    const auto& a = reinterpret_cast<const sockaddr_in&>(addr);
+    inet_ntop(AF_INET, &a.sin_addr, host, sizeof host);
+    std::snprintf(out, cap, "%s:%d", host, ntohs(a.sin_port));
+  } else if (addr.ss_family == AF_INET6) {
+    const auto& a = reinterpret_cast<const sockaddr_in6&>(addr);
+    inet_ntop(AF_INET6, &a.sin6_addr, host, sizeof host);
+    std::snprintf(out, cap, "[%s]:%d", host, ntohs(a.sin6_port));
+  } else {
+    std::snprintf(out, cap, "unknown");
+  }
+}
+
 }  // namespace xfeat::stream

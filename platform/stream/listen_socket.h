@@ -3,6 +3,9 @@
 // run's TIME_WAIT connections).
 #pragma once
 
+#include <sys/socket.h>
+
+#include <cstddef>
 #include <string>
 
 #include "runtime/status.h"
@@ -20,5 +23,8 @@ struct ListenSocket {
 // "match sink 'tcp://...'" and "tcp".
 Status listen_on(const std::string& host, int port, int backlog, const char* what, const char* scheme,
                  ListenSocket* out);
+
+// "ADDRESS:PORT" ("[ADDRESS]:PORT" for IPv6) of a peer, for logs; "unknown" for other families.
+void format_socket_address(const sockaddr_storage& address, char* out, size_t cap);
 
 }  // namespace xfeat::stream

@@ -29,24 +29,6 @@ constexpr int kMaxAcceptsPerWrite = 8;
 // Never blocks, never raises SIGPIPE: a gone client shows up as EPIPE/ECONNRESET.
 constexpr int kSendFlags = MSG_NOSIGNAL | MSG_DONTWAIT;
 
-void format_address(const sockaddr_storage& addr, char* out, size_t cap) {
-  char host[INET6_ADDRSTRLEN] = "?";
-  int port = 0;
-  if (addr.ss_family == AF_INET) {
-    const auto& a = reinterpret_cast<const sockaddr_in&>(addr);
-    inet_ntop(AF_INET, &a.sin_addr, host, sizeof host);
-    port = ntohs(a.sin_port);
-    std::snprintf(out, cap, "%s:%d", host, port);
-  } else if (addr.ss_family == AF_INET6) {
-    const auto& a = reinterpret_cast<const sockaddr_in6&>(addr);
-    inet_ntop(AF_INET6, &a.sin6_addr, host, sizeof host);
-    port = ntohs(a.sin6_port);
-    std::snprintf(out, cap, "[%s]:%d", host, port);
-  } else {
-    std::snprintf(out, cap, "unknown");
-  }
-}
-
 int64_t monotonic_ms() {
   timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -117,7 +99,7 @@ void TcpSink::accept_pending() {
       return;
     }
     char peer[64];
-    format_address(addr, peer, sizeof peer);
+    format_socket_address(addr, peer, sizeof peer);
 
     Client* slot = nullptr;
     for (int i = 0; i < options_.max_clients && slot == nullptr; ++i) {

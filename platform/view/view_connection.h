@@ -35,6 +35,8 @@ struct Connection {
   // Streams only: the message buffer, one of the server's preallocated stream buffers.
   uint8_t* stream_buffer = nullptr;
   uint64_t frames_sent = 0, frames_lost = 0;
+  char peer[64] = {};       // "ADDRESS:PORT" of the client, for the log
+  int64_t opened_ms = 0;
 
   bool pending() const { return out_sent < out_size[0] + out_size[1]; }
   // Sets the outgoing bytes (either may be empty).

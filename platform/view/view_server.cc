@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <new>
 
@@ -34,6 +35,7 @@ constexpr char kBusy[] =
     "503 too many connections";
 
 int64_t now_ms() { return capture::monotonic_us() / 1000; }
+
 
 }  // namespace
 
@@ -175,7 +177,10 @@ int64_t ViewServer::poll_once(int64_t now, int64_t next_frame_ms) {
 
 void ViewServer::accept_pending(int64_t now) {
   for (int attempt = 0; attempt < kMaxAcceptsPerPoll; ++attempt) {
-    const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    sockaddr_storage address = {};
+    socklen_t address_size = sizeof address;
+    const int fd = ::accept4(listen_fd_, reinterpret_cast<sockaddr*>(&address), &address_size,
+                             SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) {
       if (errno == EINTR || errno == ECONNABORTED) continue;
       return;  // EAGAIN, or out of descriptors (EMFILE): the backlog waits for the next round
@@ -209,6 +214,8 @@ void ViewServer::accept_pending(int64_t now) {
     c.send_later(nullptr, 0, nullptr, 0);
     c.stream_buffer = nullptr;
     c.frames_sent = c.frames_lost = 0;
+    c.opened_ms = now;
+    stream::format_socket_address(address, c.peer, sizeof c.peer);
   }
 }
 
@@ -315,6 +322,11 @@ void ViewServer::start_draining(Connection& c, int64_t now) {
 
 void ViewServer::close_connection(Connection& c) {
   if (c.stream_buffer) {
+    // One line per viewer stream, so a run's log says who lost what (the stalled one too).
+    std::fprintf(stderr, "xfeat view: %s %s closed after %.1f s: %llu sent, %llu lost%s\n", c.peer,
+                 c.route == Route::kMjpegStream ? "/stream.mjpg" : "/tracks", (now_ms() - c.opened_ms) / 1000.0,
+                 static_cast<unsigned long long>(c.frames_sent), static_cast<unsigned long long>(c.frames_lost),
+                 stopping_.load() ? " (server stopping)" : c.pending() ? " (stalled or gone)" : "");
     const int index = static_cast<int>((c.stream_buffer - stream_storage_.get()) / stream_buffer_bytes_);
     stream_buffer_used_[index] = false;
     c.stream_buffer = nullptr;
