@@ -234,7 +234,10 @@ void ViewServer::on_readable(Connection& c, int64_t now) {
       if (m.status != 0) return refuse(c, m.status, now);
       c.route = m.route;
       if (m.head_only) {  // the head of what GET would send, then close
-        const char* type = m.route == Route::kPage ? "text/html; charset=utf-8" : "application/json";
+        const char* type = m.route == Route::kPage          ? "text/html; charset=utf-8"
+                           : m.route == Route::kMjpegStream ? kMjpegContentType
+                           : m.route == Route::kTrackEvents ? kSseContentType
+                                                            : "application/json";
         const size_t n = format_response(200, type, -1, c.head, sizeof c.head);
         c.send_later(c.head, n, nullptr, 0);
         c.state = ConnectionState::kResponding;

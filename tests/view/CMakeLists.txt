@@ -14,5 +14,5 @@ xfeat_add_test(test_view_server
   TIMEOUT 120)
 xfeat_add_test(test_view_feed
   SOURCES view_feed_test.cc
-  LIBS xfeat_view
+  LIBS xfeat_view Threads::Threads
   TIMEOUT 60)
