@@ -79,7 +79,8 @@ TEST(TrackCli, HelpDescribesEveryOption) {
   const auto r = run_command(kXfeat + " track --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* option : {"--source", "--out", "--format", "--draw", "--reference-frame", "--star",
-                             "--max-frames", "--top-k", "--min-cossim", "--verify", "--quiet"})
+                             "--max-frames", "--top-k", "--min-cossim", "--verify", "--quiet", "--view",
+                             "--view-fps", "--loop", "--fps"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
@@ -275,6 +276,20 @@ void write_test_pgm(const std::string& path) {
     for (int x = 0; x < kW; ++x) f.put(static_cast<char>(((x / 8 + y / 8) % 2) * 160 + (x * 7 + y * 13) % 64));
 }
 
+// --loop starts a file source over (one image here: every frame is it), --fps paces it, and
+// --view serves while tracking, then reports in the summary.
+TEST(TrackCli, LoopStartsOverAndTheViewReportsInTheSummary) {
+  const std::string tmp = make_temp_dir("track_loop");
+  write_test_pgm(tmp + "/a.pgm");
+  const TrackRun run = run_track(tmp, "--loop --max-frames 3 --fps 50 --view 127.0.0.1:0");
+  ASSERT_RUN_OK(run);
+  ASSERT_EQ(run.frames.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(run.frames[k].frame, k);
+  EXPECT_NE(run.result.err.find("live view at http://127.0.0.1:"), std::string::npos) << run.result.err;
+  EXPECT_NE(run.result.err.find("lost by slow clients"), std::string::npos) << run.result.err;
+  EXPECT_NE(run.result.err.find("us per frame on the tracking thread"), std::string::npos) << run.result.err;
+}
+
 struct BadInput {
   std::string what;
   std::string args;      // after `xfeat track`
@@ -300,6 +315,8 @@ TEST(TrackCli, BadInputIsAClearErrorBeforeAnyOutput) {
       {"unknown model", source + " --verify affine --out " + out, "'affine'", out},
       {"star without a reference frame", source + " --star --out " + out, "--reference-frame", out},
       {"star with top-k", source + " --star --reference-frame 0 --top-k 100 --out " + out, "--top-k", out},
+      {"bad view address", source + " --view localhost: --out " + out, "--view 'localhost:'", out},
+      {"view rate without a view", source + " --view-fps 5 --out " + out, "--view-fps", out},
   };
   for (const BadInput& c : cases) {
     SCOPED_TRACE(c.what + ": xfeat track " + c.args);
