@@ -5,15 +5,17 @@
 #    without viewers, no tracking frame lost, the stalled viewer's losses counted."
 #
 # Runs `xfeat track --source images:$XFEAT_SHARED/data/tum_fr2_desk --loop --max-frames FRAMES
-# --top-k 512 --out FILE` twice:
-#   1. without --view (the baseline);
-#   2. with --view 127.0.0.1:PORT and 5 viewers, each as a browser does it: one /stream.mjpg and one
+# --top-k 512 --out FILE` four times, in the order A B B A (a drifting machine load then weighs on
+# both sides alike):
+#   A. without --view (the baseline);
+#   B. with --view 127.0.0.1:PORT and 5 viewers, each as a browser does it: one /stream.mjpg and one
 #      /tracks connection. Four read everything (counting JPEG parts and track events); the fifth
 #      connects with 4 kB receive buffers and never reads (stalled).
-# Checks: FPS of run 2 >= (1 - FPS_TOLERANCE) x run 1; both stream files hold frames 0..FRAMES-1,
+# Checks: mean FPS of B >= (1 - FPS_TOLERANCE) x mean of A; every stream file holds frames 0..FRAMES-1,
 # each once, in order (no tracking frame lost); the stalled viewer's streams show losses in the
 # server's per-stream log lines, and the summary counts frames lost by slow clients. Prints the
-# view's own cost: JPEG size and time (server thread), publish time per frame (tracking thread).
+# view's own cost: JPEG size and time (server thread), publish time per frame (tracking thread),
+# and each run's CPU time per frame (all threads), which load disturbs less than the frame rate.
 # Not part of ctest: each run takes FRAMES / FPS seconds.
 #
 #   bench/view_load_check.sh [--frames N] [--xfeat PATH]
@@ -29,7 +31,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --frames) frames=$2; shift 2 ;;
     --xfeat) xfeat=$2; shift 2 ;;
-    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "view_load_check.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -42,7 +44,7 @@ work=$(mktemp -d /tmp/xfeat_view_load_XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
 cat > "$work/driver.py" <<'PY'
-import json, re, socket, subprocess, sys, threading, time
+import json, os, re, socket, subprocess, sys, threading, time
 
 xfeat, sequence, frames, out, mode = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], sys.argv[5]
 VIEWERS = 5
@@ -98,11 +100,15 @@ if mode == "viewers":
             threading.Thread(target=read, args=(stream(host, port, path), entry, marker), daemon=True).start()
     stalled = [stream(host, port, p, rcvbuf=4096) for p in ("/stream.mjpg", "/tracks")]
     stalled_ports = [s.getsockname()[1] for s in stalled]
-rc = proc.wait(60 + frames * 5)
+# wait4: the run's CPU time too (user + system, every thread: the view's server thread included),
+# which a loaded machine disturbs less than the frame rate.
+_, status, usage = os.wait4(proc.pid, 0)
+rc = os.waitstatus_to_exitcode(status)
 time.sleep(0.5)
 err = "".join(err_lines)
 m = re.search(r"(\d+) frames in ([\d.]+) s \(([\d.]+) FPS\)", err)
-result = {"exit": rc, "stderr": err, "frames": int(m[1]), "fps": float(m[3])}
+result = {"exit": rc, "stderr": err, "frames": int(m[1]), "fps": float(m[3]),
+          "cpu_ms": (usage.ru_utime + usage.ru_stime) * 1000 / max(1, int(m[1]))}
 with open(out) as f:
     indices = [json.loads(line)["frame"] for line in f]
 result["stream_ok"] = indices == list(range(frames))
@@ -121,25 +127,38 @@ if mode == "viewers":
 print(json.dumps(result))
 PY
 
-echo "== run 1: $frames frames, no --view"
-base=$("$python" "$work/driver.py" "$xfeat" "$sequence" "$frames" "$work/base.jsonl" none)
-echo "== run 2: $frames frames, --view with 5 viewers (4 reading, 1 stalled)"
-with=$("$python" "$work/driver.py" "$xfeat" "$sequence" "$frames" "$work/view.jsonl" viewers)
+# In A B B A order, so a machine whose load drifts during the check weighs on both sides alike.
+runs=()
+for mode in none viewers viewers none; do
+  echo "== run $((${#runs[@]} + 1)): $frames frames, $([ $mode = none ] && echo "no --view" || echo "--view with 5 viewers (4 reading, 1 stalled)")"
+  runs+=("$("$python" "$work/driver.py" "$xfeat" "$sequence" "$frames" "$work/run${#runs[@]}.jsonl" $mode)")
+done
 
-"$python" - "$base" "$with" "${FPS_TOLERANCE:-0.05}" "$frames" <<'PY'
+"$python" - "${FPS_TOLERANCE:-0.05}" "$frames" "${runs[@]}" <<'PY'
 import json, sys
-base, w, tol, frames = json.loads(sys.argv[1]), json.loads(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
+tol, frames = float(sys.argv[1]), int(sys.argv[2])
+runs = [json.loads(a) for a in sys.argv[3:]]
 ok = True
 def check(cond, what):
     global ok
     ok &= bool(cond)
     print(("PASS " if cond else "FAIL ") + what)
-for name, r in (("run 1", base), ("run 2", w)):
+for i, r in enumerate(runs):
     if r["exit"] != 0:
-        print(f"{name}: xfeat exit {r['exit']}\n{r['stderr']}")
+        print(f"run {i + 1}: xfeat exit {r['exit']}\n{r['stderr']}")
         sys.exit(1)
-print(f"run 1, no view:           {base['frames']} frames, {base['fps']:.2f} FPS")
-print(f"run 2, 5 viewers:         {w['frames']} frames, {w['fps']:.2f} FPS ({w['fps'] / base['fps'] - 1:+.1%})")
+    print(f"run {i + 1}, {'5 viewers' if 'view_frames' in r else 'no view  '}: {r['frames']} frames, {r['fps']:.2f} FPS, "
+          f"{r['cpu_ms']:.1f} ms CPU per frame")
+bases = [r for r in runs if "view_frames" not in r]
+views = [r for r in runs if "view_frames" in r]
+mean = lambda rs, k: sum(r[k] for r in rs) / len(rs)
+base = {"fps": mean(bases, "fps"), "cpu_ms": mean(bases, "cpu_ms"), "stream_ok": all(r["stream_ok"] for r in bases)}
+print(f"mean: {base['fps']:.2f} FPS without, {mean(views, 'fps'):.2f} FPS with viewers "
+      f"({mean(views, 'fps') / base['fps'] - 1:+.1%}); CPU per frame {base['cpu_ms']:.1f} ms without, "
+      f"{mean(views, 'cpu_ms'):.1f} ms with ({mean(views, 'cpu_ms') / base['cpu_ms'] - 1:+.1%})")
+w = dict(views[0])
+w["fps"] = mean(views, "fps")
+w["stream_ok"] = all(r["stream_ok"] for r in views)
 print(f"view: {w['view_frames']} view frames, JPEG {w['jpeg_kb']:.1f} kB in {w['jpeg_ms']:.2f} ms (server thread); "
       f"publish {w['publish_us']:.1f} us per tracked frame (tracking thread); {w['sent']} messages sent over "
       f"{w['connections']} stream connections, {w['lost']} lost by slow clients")
@@ -149,9 +168,9 @@ for s in w["stalled"]:
     print("  stalled viewer " + (f"{s['path']}: {s['sent']} sent, {s['lost']} lost (closed after {s['seconds']} s)"
                                  if s else "stream: no log line"))
 check(w["fps"] >= (1 - tol) * base["fps"], f"tracking FPS with viewers within {tol:.0%} of the baseline")
-check(base["stream_ok"] and w["stream_ok"], f"no tracking frame lost: both streams hold frames 0..{frames - 1} in order")
-check(all(s and s["lost"] > 0 for s in w["stalled"]), "the stalled viewer's losses are counted (per stream)")
-check(w["lost"] >= sum(s["lost"] for s in w["stalled"] if s), "the summary counts them")
-check(all(n > 0 for _, n in w["readers"]), "every reading viewer received frames and tracks")
+check(base["stream_ok"] and w["stream_ok"], f"no tracking frame lost: every stream holds frames 0..{frames - 1} in order")
+check(all(s and s["lost"] > 0 for r in views for s in r["stalled"]), "the stalled viewer's losses are counted (per stream)")
+check(all(r["lost"] >= sum(s["lost"] for s in r["stalled"] if s) for r in views), "the summaries count them")
+check(all(n > 0 for r in views for _, n in r["readers"]), "every reading viewer received frames and tracks")
 sys.exit(0 if ok else 1)
 PY

@@ -1,12 +1,21 @@
 #include "platform/view/view_feed.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstring>
 
 #include "platform/capture/monotonic_clock.h"
 
 namespace xfeat::view {
+namespace {
+
+int64_t thread_cpu_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+}  // namespace
 
 ViewFeed::ViewFeed(int max_width, int max_height, int capacity) : max_width_(max_width), max_height_(max_height) {
   for (auto& slot : slots_) slot = std::make_unique<ViewFrame>(max_width, max_height, capacity);
@@ -14,7 +23,9 @@ ViewFeed::ViewFeed(int max_width, int max_height, int capacity) : max_width_(max
 
 bool ViewFeed::publish(const image::GrayView& image, const TrackFrame& tracks, const FrameFacts& facts) {
   if (image.width > max_width_ || image.height > max_height_ || image.width < 1 || image.height < 1) return false;
-  const auto start = std::chrono::steady_clock::now();
+  // The tracking thread's CPU time, not the wall clock: on a loaded machine a preemption in the
+  // middle of the copy would otherwise count as cost.
+  const int64_t start_ns = thread_cpu_ns();
   ViewFrame& f = *slots_[back_];
   f.width = image.width;
   f.height = image.height;
@@ -32,8 +43,7 @@ bool ViewFeed::publish(const image::GrayView& image, const TrackFrame& tracks, c
   f.published_us = capture::monotonic_us();
   // Release: the server sees the slot's contents once it sees the index.
   back_ = middle_.exchange(back_ | kFresh, std::memory_order_acq_rel) & ~kFresh;
-  const auto spent = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
-  publish_ns_.fetch_add(static_cast<uint64_t>(spent.count()), std::memory_order_relaxed);
+  publish_ns_.fetch_add(static_cast<uint64_t>(thread_cpu_ns() - start_ns), std::memory_order_relaxed);
   published_.fetch_add(1, std::memory_order_relaxed);
   return true;
 }

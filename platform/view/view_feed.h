@@ -26,7 +26,7 @@ class ViewFeed {
   // the next take().
   const ViewFrame* take();
 
-  // Time publish() took on the tracking thread (the view's whole cost there).
+  // CPU time publish() took on the tracking thread (the view's whole cost there).
   double publish_seconds() const { return publish_ns_.load(std::memory_order_relaxed) * 1e-9; }
   uint64_t published() const { return published_.load(std::memory_order_relaxed); }
 
