@@ -7,7 +7,7 @@
 
 #include "pipeline/source_pixels.h"
 #include "platform/capture/monotonic_clock.h"
-#include "platform/stream/open_sink.h"
+#include "xfeat/open_sink.h"
 
 namespace xfeat {
 namespace {

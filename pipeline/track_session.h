@@ -24,8 +24,8 @@
 #include "pipeline/track_drawing.h"
 #include "pipeline/track_pipeline.h"
 #include "platform/stream/frame_encoder.h"
-#include "platform/stream/match_sink.h"
-#include "runtime/status.h"
+#include "xfeat/match_sink.h"
+#include "xfeat/status.h"
 
 namespace xfeat {
 
