@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::stream {
 

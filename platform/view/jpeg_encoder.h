@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "runtime/image/gray_image.h"
-#include "runtime/status.h"
+#include "xfeat/gray_image.h"
+#include "xfeat/status.h"
 
 namespace xfeat::view {
 

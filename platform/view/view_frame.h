@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <memory>
 
-#include "platform/capture/frame_fit.h"
-#include "runtime/image/gray_image.h"
-#include "runtime/track/track_frame.h"
+#include "xfeat/frame_fit.h"
+#include "xfeat/gray_image.h"
+#include "xfeat/track_frame.h"
 
 namespace xfeat::view {
 

@@ -156,7 +156,11 @@ int64_t ViewServer::poll_once(int64_t now, int64_t next_frame_ms) {
     if (c.pending() && c.state != ConnectionState::kDraining) events |= POLLOUT;
     index_of[n - 2] = i;
     fds[n++] = pollfd{c.fd, events, 0};
-    wake_at = std::min(wake_at, c.deadline_ms);
+    // The next time expire() has something to do for this connection (a stream: its stall).
+    if (c.state != ConnectionState::kStreaming)
+      wake_at = std::min(wake_at, c.deadline_ms);
+    else if (c.pending())
+      wake_at = std::min(wake_at, c.last_progress_ms + options_.stalled_stream_ms);
   }
   const int timeout = static_cast<int>(std::max<int64_t>(0, wake_at - now));
   const int ready = ::poll(fds, static_cast<nfds_t>(n), timeout);

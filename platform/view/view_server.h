@@ -24,7 +24,7 @@
 #include "platform/view/view_connection.h"
 #include "platform/view/view_feed.h"
 #include "platform/view/view_stats.h"
-#include "runtime/status.h"
+#include "xfeat/status.h"
 
 namespace xfeat::view {
 
