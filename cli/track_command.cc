@@ -11,6 +11,7 @@
 #include "cli/image_frame.h"
 #include "xfeat/pipeline.h"
 #include "pipeline/stop_signals.h"
+#include "pipeline/live_view.h"
 #include "platform/capture/v4l2_device_list.h"
 
 namespace xfeat::cli {
@@ -20,7 +21,8 @@ constexpr char kHelp[] =
     "usage: xfeat track [--source URI] [--out -|FILE|tcp://HOST:PORT] [--format jsonl|bin]\n"
     "                   [--draw DIR] [--reference-frame N [--star]] [--max-frames N] [--top-k N]\n"
     "                   [--min-cossim C] [--verify none|homography|fundamental] [--source-timeout S]\n"
-    "                   [--quiet] [--max-image-pixels N]\n"
+    "                   [--quiet] [--max-image-pixels N] [--view HOST:PORT [--view-fps N]] [--loop]\n"
+    "                   [--fps F]\n"
     "\n"
     "Extracts XFeat features from every frame, matches each frame to the previous one (or to a\n"
     "reference frame) and streams the tracked matches (docs/stream-format.md).\n"
@@ -51,6 +53,13 @@ constexpr char kHelp[] =
     "  --source-timeout S   seconds without a new frame after which the source counts as stalled:\n"
     "                   an error that ends the run (default 5; raw pipes, cameras)\n"
     "  --quiet          no progress lines on stderr, only the final summary\n"
+    "  --view HOST:PORT serve a live view at http://HOST:PORT/: the frame with track trails, FPS,\n"
+    "                   latency and counters, in any browser (README, \"Live view\"). HOST defaults\n"
+    "                   to 127.0.0.1; 0.0.0.0 serves every interface. A slow browser loses view frames\n"
+    "                   (counted), never tracking frames; at most 8 viewers\n"
+    "  --view-fps N     view frames per second sent to browsers (default 10, 1..60)\n"
+    "  --loop           file sources: start over at the end (until --max-frames or a signal)\n"
+    "  --fps F          file sources: read at most F frames per second (default: as fast as tracking)\n"
     "SIGINT and SIGTERM (Ctrl-C, systemctl stop) stop cleanly: the current frame is finished and\n"
     "sent, the sink flushed and closed, the summary printed, exit status 0. A second signal kills.\n"
     "Frames of another size are resized to the graph's frame size; coordinates in the stream are\n"
@@ -87,7 +96,7 @@ int track_command(int argc, char** argv) {
                       {{"--source", true}, {"--out", true}, {"--format", true}, {"--draw", true},
                        {"--reference-frame", true}, {"--star", false}, {"--max-frames", true}, {"--top-k", true},
                        {"--min-cossim", true}, {"--verify", true}, {"--source-timeout", true}, {"--quiet", false},
-                       kMaxImagePixelsOption,
+                       kMaxImagePixelsOption, {"--view", true}, {"--view-fps", true}, {"--loop", false}, {"--fps", true},
                        {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs((std::string(kHelp) + kMaxImagePixelsHelp).c_str(), stdout);
@@ -115,6 +124,12 @@ int track_command(int argc, char** argv) {
       s = Status::error("no --source given and no V4L2 camera found; try --source images:DIR (see --help)");
     source_uri = "v4l2:" + camera;
   }
+  view::ViewOptions view_options;
+  if (s && cl.has("--view")) s = view::parse_view_address(cl.get("--view"), &view_options);
+  if (s) s = cl.get_int("--view-fps", view_options.fps, 1, 60, &view_options.fps);
+  if (s && cl.has("--view-fps") && !cl.has("--view")) s = Status::error("--view-fps needs --view HOST:PORT");
+  float pace_fps = 0;
+  if (s) s = cl.get_float("--fps", 0.0f, 0.01f, 1000.0f, &pace_fps);
   if (!s) return fail("track", s);
 
   TrackSessionOptions options;
@@ -129,14 +144,26 @@ int track_command(int argc, char** argv) {
   options.star = cl.has("--star");
   options.max_frames = static_cast<uint64_t>(max_frames);
   options.source_timeout_ms = static_cast<int>(std::lround(source_timeout_s * 1000.0f));
+  options.loop = cl.has("--loop");
+  options.pace_fps = pace_fps;
   TrackSession session;
   // Before open(): a signal while the first frame is awaited stops cleanly too.
   const StopSignals signals(&session);
   s = session.open(options);
   if (!s) return fail("track", s);
+  LiveView live_view;
+  if (cl.has("--view")) {
+    s = live_view.start(view_options, session, reference_frame >= 0);
+    if (!s) {
+      session.close();
+      return fail("track", s);
+    }
+    session.add_observer(&live_view);
+  }
   const bool quiet = cl.has("--quiet");
   if (!quiet)
     std::fprintf(stderr, "xfeat track: %s -> %s (%s)\n", session.source_name(), session.sink_name(), format_name.c_str());
+  if (cl.has("--view")) std::fprintf(stderr, "xfeat track: live view at %s\n", live_view.url());
 
   auto last_progress = std::chrono::steady_clock::now();
   while (s && !session.done()) {
@@ -151,6 +178,7 @@ int track_command(int argc, char** argv) {
   }
   const Status closed = session.close();
   if (s && !closed) s = closed;
+  live_view.stop();
   if (signals.received() != 0)
     std::fprintf(stderr, "xfeat track: stopped by %s\n", signals.received() == SIGINT ? "SIGINT" : "SIGTERM");
 
@@ -168,6 +196,7 @@ int track_command(int argc, char** argv) {
     std::fprintf(stderr, "  client %d %s: %llu sent, %llu lost\n", sum.sink.clients[c].id, sum.sink.clients[c].peer,
                  static_cast<unsigned long long>(sum.sink.clients[c].frames_sent),
                  static_cast<unsigned long long>(sum.sink.clients[c].frames_dropped));
+  live_view.print_summary(stderr);
   if (!s) return fail("track", s);
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "xfeat/pipeline.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 
@@ -83,6 +84,11 @@ bool TrackSession::done() const {
 Status TrackSession::step() {
   State& st = *state_;
   if (done()) return Status::ok();
+  if (st.options.pace_fps > 0 && !st.feed.live()) {
+    const int64_t due_us = st.start_us + static_cast<int64_t>(st.index * 1e6 / st.options.pace_fps);
+    const int64_t wait_us = due_us - capture::monotonic_us();
+    if (wait_us > 0) ::usleep(static_cast<useconds_t>(wait_us));
+  }
   const int64_t got_us = capture::monotonic_us();
   const int reference = st.options.reference_frame;
   Status s;
@@ -122,6 +128,7 @@ Status TrackSession::step() {
                     (st.options.max_frames > 0 && st.index >= st.options.max_frames);
   if (s && !stop) {
     s = st.feed.next(&st.frame);
+    if (s && st.frame.end_of_stream && st.options.loop && !st.feed.live()) s = st.feed.rewind(&st.frame);
     st.have_frame = static_cast<bool>(s);
   }
   return s;
@@ -131,6 +138,7 @@ const char* TrackSession::source_name() const { return state_->feed.describe(); 
 const char* TrackSession::sink_name() const { return state_->sink ? state_->sink->uri() : "?"; }
 int TrackSession::frame_width() const { return state_->pipeline ? state_->pipeline->frame_width() : 0; }
 int TrackSession::frame_height() const { return state_->pipeline ? state_->pipeline->frame_height() : 0; }
+int TrackSession::capacity() const { return state_->pipeline ? state_->pipeline->capacity() : 0; }
 int TrackSession::last_count() const { return state_->out ? state_->out->count : 0; }
 
 double TrackSession::fps_so_far() const {

@@ -39,3 +39,4 @@ target_include_directories(xfeat_platform PRIVATE ${XFEAT_PNG_INCLUDE_DIR} ${XFE
 target_link_libraries(xfeat_platform PRIVATE ${XFEAT_PNG_LIBRARY} ${XFEAT_JPEG_LIBRARY})
 add_subdirectory(stream)
 add_subdirectory(capture)
+add_subdirectory(view)

@@ -15,8 +15,9 @@ packages=(
   clang libclang-rt-14-dev          # libFuzzer targets
   libzip-dev                        # codegen: the checkpoint is a zip archive
   libonnx-dev libprotobuf-dev protobuf-compiler   # codegen: ONNX exports
-  libpng-dev libjpeg62-turbo-dev    # PNG/JPEG reading (untrusted input) and PNG writing
+  libpng-dev libjpeg62-turbo-dev    # PNG/JPEG reading (untrusted input), PNG writing, the live view's JPEG frames
   libeigen3-dev                     # geometry (matching and tracking)
+  chromium nodejs npm               # live view's browser test (make test-browser)
   libcamera-dev                     # libcamera frame source (Raspberry Pi camera modules)
   python3 python3-numpy             # test fixtures and the evaluation scripts
   python3-dev python3-pybind11      # the xfeat_edge Python module (python/)

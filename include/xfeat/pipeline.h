@@ -43,6 +43,10 @@ struct TrackSessionOptions {
   bool star = false;                  // XFeat* semi-dense matches to the reference frame
   uint64_t max_frames = 0;            // 0: until the source ends
   int source_timeout_ms = capture::kDefaultSourceTimeoutMs;  // no frame for this long: the source stalled
+  // File sources (a looping, paced demo or test): start over at the end, and read at most
+  // pace_fps frames per second (0: as fast as tracking goes). Cameras keep their own rate.
+  bool loop = false;
+  double pace_fps = 0;
 };
 
 // What a tracked frame looks like to an observer, valid during the call only.
@@ -102,6 +106,7 @@ class TrackSession {
   const char* sink_name() const;
   int frame_width() const;
   int frame_height() const;
+  int capacity() const;  // most points in one frame
   // Tracks in the last frame, and frames per second so far (progress lines).
   int last_count() const;
   double fps_so_far() const;

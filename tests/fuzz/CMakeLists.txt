@@ -3,7 +3,8 @@
 #     fuzz_pickle_reader (the unpickler alone: inside a zip, CRCs stop most mutations);
 #     fuzz_image_file (PNG/JPEG/PNM through io::decode_gray_image), fuzz_pnm_decode,
 #     fuzz_exif_orientation, fuzz_jsonl_parser, fuzz_binary_decoder (match streams),
-#     fuzz_frame_converter (raw/V4L2 frames) and fuzz_source_uri (--source/--out URIs); plus
+#     fuzz_frame_converter (raw/V4L2 frames), fuzz_source_uri (--source/--out URIs) and
+#     fuzz_http_request (the live view's requests: bytes from the network); plus
 #     xfeat_write_fuzz_seeds for their corpora; run_fuzzers.sh builds and runs them.
 #   otherwise: the same entry points linked with replay_main.cc, run by ctest as
 #     fuzz_seed_replay over generated seeds and fixed mutations of them.
@@ -12,6 +13,7 @@
 add_library(xfeat_reader_fixtures STATIC
   seeds/onnx_model_builder.cc
   seeds/pickle_writer.cc
+  seeds/http_request_seeds.cc
   seeds/seed_corpus.cc
   seeds/tiny_checkpoint.cc
   seeds/zip_writer.cc)
@@ -24,7 +26,7 @@ target_link_libraries(xfeat_reader_fixtures PUBLIC xfeat_codegen_io xfeat_captur
 
 set(weight_readers checkpoint_reader onnx_reader pickle_reader)
 set(input_parsers image_file pnm_decode exif_orientation jsonl_parser binary_decoder frame_converter
-    source_uri)
+    source_uri http_request)
 set(fuzzed_readers ${weight_readers} ${input_parsers})
 
 if(XFEAT_FUZZ)
@@ -47,10 +49,12 @@ if(XFEAT_FUZZ)
     if(reader IN_LIST weight_readers)
       target_link_libraries(fuzz_${reader} PRIVATE xfeat_codegen_io)
     else()
-      target_link_libraries(fuzz_${reader} PRIVATE xfeat_capture xfeat_stream xfeat_platform)
+      target_link_libraries(fuzz_${reader} PRIVATE xfeat_capture xfeat_stream xfeat_platform xfeat_http_request)
     endif()
     list(APPEND fuzzer_targets fuzz_${reader})
   endforeach()
+  # Coverage feedback and sanitizers inside the request parser, not only in its entry point.
+  target_compile_options(xfeat_http_request PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitizers})
   add_executable(xfeat_write_fuzz_seeds write_seeds_main.cc)
   target_link_libraries(xfeat_write_fuzz_seeds PRIVATE xfeat_reader_fixtures)
   add_custom_target(xfeat_fuzzers DEPENDS ${fuzzer_targets})
@@ -58,7 +62,7 @@ else()
   set(replay_commands "")
   foreach(reader IN LISTS fuzzed_readers)
     add_executable(fuzz_${reader}_replay fuzz_${reader}.cc replay_main.cc)
-    target_link_libraries(fuzz_${reader}_replay PRIVATE xfeat_reader_fixtures)
+    target_link_libraries(fuzz_${reader}_replay PRIVATE xfeat_reader_fixtures xfeat_http_request)
     list(APPEND replay_commands "\"$<TARGET_FILE:fuzz_${reader}_replay>\"")
   endforeach()
   list(JOIN replay_commands " && " replay_chain)

@@ -2,7 +2,7 @@
 # Builds every fuzzer with clang (libFuzzer + ASan + UBSan) and runs each for SECONDS on freshly
 # generated seed corpora: the weight readers (checkpoint, ONNX, pickle) and the parsers of
 # untrusted runtime input (images through io::decode_gray_image, PNM, EXIF orientation, JSONL
-# and binary match streams, raw/V4L2 frame conversion, --source/--out URIs).
+# and binary match streams, raw/V4L2 frame conversion, --source/--out URIs, the live view's HTTP requests).
 #
 #   tests/fuzz/run_fuzzers.sh [SECONDS [BUILD_DIR]]
 #
@@ -56,7 +56,7 @@ mkdir -p "$build/fuzz-artifacts"
 status=0
 summary=()
 for reader in checkpoint_reader onnx_reader pickle_reader image_file pnm_decode exif_orientation \
-    jsonl_parser binary_decoder frame_converter source_uri; do
+    jsonl_parser binary_decoder frame_converter source_uri http_request; do
   echo "== fuzz_${reader}: ${seconds}s, max_len ${max_len}, seeds: $(ls "$corpora/$reader" | wc -l)"
   if ! "$build/bin/fuzz_${reader}" "$corpora/$reader" \
       -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \

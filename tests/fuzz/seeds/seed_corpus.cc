@@ -1,5 +1,6 @@
 #include "tests/fuzz/seeds/seed_corpus.h"
 
+#include "tests/fuzz/seeds/http_request_seeds.h"
 #include "tests/fuzz/seeds/onnx_model_builder.h"
 #include "tests/fuzz/seeds/pickle_writer.h"
 #include "tests/fuzz/seeds/tiny_checkpoint.h"
@@ -72,6 +73,7 @@ std::vector<Corpus> seed_corpora() {
 
   std::vector<Corpus> corpora = {checkpoint, onnx, pickle};
   for (Corpus& c : untrusted_input_corpora()) corpora.push_back(std::move(c));
+  corpora.push_back(http_request_corpus());
   return corpora;
 }
 
