@@ -9,6 +9,9 @@ add_library(xfeat_kernels STATIC
   generic/f32_instance_norm.cc
   generic/f32_l2norm_channels.cc
   generic/f32_linear.cc
+  generic/f32_lk_iterate.cc
+  generic/f32_lk_template.cc
+  generic/f32_pyramid_down2.cc
   generic/f32_resize_bilinear.cc
   generic/f32_resize_bilinear_scaled.cc
   generic/f32_sigmoid.cc

@@ -7,7 +7,9 @@ add_library(xfeat_track STATIC
   homography_dlt.cc
   fundamental_solvers.cc
   geometric_verifier.cc
+  image_pyramid.cc
+  lk_tracker.cc
   tracker.cc)
 target_include_directories(xfeat_track PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(xfeat_track PUBLIC xfeat_match Eigen3::Eigen)
+target_link_libraries(xfeat_track PUBLIC xfeat_match xfeat_kernels xfeat_image Eigen3::Eigen)
 target_compile_definitions(xfeat_track PUBLIC XFEAT_TOP_K=${XFEAT_TOP_K})

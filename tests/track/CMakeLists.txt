@@ -7,5 +7,6 @@ xfeat_add_test(test_track
     geometric_verifier_test.cc
     tracker_test.cc
     tracker_golden_test.cc
+    lk_tracker_test.cc
   LIBS xfeat_track xfeat_platform)
 xfeat_add_test(test_track_no_allocation SOURCES tracker_no_allocation_test.cc LIBS xfeat_track)

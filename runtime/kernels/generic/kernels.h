@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "runtime/kernels/lk_refine.h"
+
 namespace xfeat::kernels {
 
 // 3x3 convolution, zero padding 1. weights OIHW [out_c][in_c][3][3], bias [out_c]. out must not
@@ -70,5 +72,25 @@ void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out
 // in is rows x in_dim, out rows x out_dim, row-major. out must not overlap in.
 void f32_linear__generic(int rows, int in_dim, const float* in, int out_dim, const float* weights_t,
                          const float* bias, float* out, float out_min, float out_max);
+
+// Image pyramid step: out (out_h x out_w, out_h = (in_h + 1) / 2, out_w = (in_w + 1) / 2) is `in`
+// smoothed by the 5x5 binomial [1 4 6 4 1]^2 / 256 at the even pixels (out(y, x) centred on in(2y,
+// 2x), as OpenCV's pyrDown). in must be readable 2 pixels beyond every edge (rows `in_stride`
+// floats apart); out rows are `out_stride` floats apart, not overlapping in.
+void f32_pyramid_down2__generic(int in_h, int in_w, const float* in, int in_stride, float* out, int out_stride);
+
+// Lucas–Kanade on one pyramid level (runtime/kernels/lk_refine.h), in two steps so that the
+// template is made once per point and level and only the iterations have SIMD variants.
+// f32_lk_template: `prev` around (px, py), bilinearly sampled with a one-pixel border, its Scharr
+// gradients and structure tensor; (px, py) in view (lk_in_view), prev padded by
+// lk_required_pad(half_window); `scratch` holds lk_scratch_floats(half_window) floats and keeps
+// the template for f32_lk_iterate.
+void f32_lk_template__generic(const LkPlane& prev, float px, float py, int half_window, float* scratch,
+                              LkTemplate* t);
+// f32_lk_iterate: from (guess_x, guess_y) in `cur` (padded alike), each iteration samples the
+// window there and steps by the Gauss-Newton solution of the gain- and bias-compensated residual
+// (cur - mean) * gain - (template - mean). A degenerate template returns at once.
+void f32_lk_iterate__generic(const LkPlane& cur, const LkTemplate& t, const float* scratch, float guess_x,
+                             float guess_y, const LkParams& params, LkResult* result);
 
 }  // namespace xfeat::kernels

@@ -1,0 +1,69 @@
+#include "runtime/track/image_pyramid.h"
+
+#include <algorithm>
+#include <cstddef>
+
+#include "runtime/kernels/generic/kernels.h"
+
+namespace xfeat {
+
+ImagePyramid::ImagePyramid(int max_width, int max_height, int levels, int pad)
+    : max_width_(std::max(max_width, 1)),
+      max_height_(std::max(max_height, 1)),
+      levels_(std::clamp(levels, 1, kMaxLevels)),
+      pad_(std::max(pad, 2)) {  // the pyramid step reads 2 pixels beyond the edges
+  size_t total = 0;
+  int w = max_width_, h = max_height_;
+  for (int l = 0; l < levels_; ++l) {
+    offsets_[l] = total;
+    total += static_cast<size_t>(w + 2 * pad_) * (h + 2 * pad_);
+    w = (w + 1) / 2, h = (h + 1) / 2;
+  }
+  storage_.assign(total, 0.0f);
+}
+
+void ImagePyramid::replicate_border(int l) {
+  const kernels::LkPlane& p = planes_[l];
+  float* origin = storage_.data() + offsets_[l] + static_cast<size_t>(pad_) * p.stride + pad_;
+  for (int y = 0; y < p.height; ++y) {
+    float* row = origin + static_cast<ptrdiff_t>(y) * p.stride;
+    std::fill(row - pad_, row, row[0]);
+    std::fill(row + p.width, row + p.width + pad_, row[p.width - 1]);
+  }
+  const size_t row_floats = static_cast<size_t>(p.stride);
+  float* first = origin - pad_;
+  float* last = first + static_cast<ptrdiff_t>(p.height - 1) * p.stride;
+  for (int k = 1; k <= pad_; ++k) {
+    std::copy_n(first, row_floats, first - static_cast<ptrdiff_t>(k) * p.stride);
+    std::copy_n(last, row_floats, last + static_cast<ptrdiff_t>(k) * p.stride);
+  }
+}
+
+Status ImagePyramid::build(const image::GrayView& frame) {
+  if (frame.data == nullptr || frame.width <= 0 || frame.height <= 0 || frame.stride_bytes < frame.width) {
+    return Status::error("ImagePyramid: empty frame (%dx%d)", frame.width, frame.height);
+  }
+  if (frame.width > max_width_ || frame.height > max_height_) {
+    return Status::error("ImagePyramid: frame %dx%d is larger than the planned %dx%d", frame.width, frame.height,
+                         max_width_, max_height_);
+  }
+  int w = frame.width, h = frame.height;
+  for (int l = 0; l < levels_; ++l) {
+    kernels::LkPlane& p = planes_[l];
+    p.width = w, p.height = h, p.stride = w + 2 * pad_, p.pad = pad_;
+    p.data = storage_.data() + offsets_[l] + static_cast<size_t>(pad_) * p.stride + pad_;
+    float* origin = const_cast<float*>(p.data);
+    if (l == 0) {
+      for (int y = 0; y < h; ++y)
+        kernels::u8_to_f32__generic(1, w, frame.row(y), frame.stride_bytes, 1.0f, origin + static_cast<ptrdiff_t>(y) * p.stride);
+    } else {
+      const kernels::LkPlane& above = planes_[l - 1];
+      kernels::f32_pyramid_down2__generic(above.height, above.width, above.data, above.stride, origin, p.stride);
+    }
+    replicate_border(l);
+    w = (w + 1) / 2, h = (h + 1) / 2;
+  }
+  return Status::ok();
+}
+
+}  // namespace xfeat

@@ -1,0 +1,167 @@
+// Tracks carried by sub-pixel Lucas–Kanade refinement and confirmed by XFeat keypoints.
+//
+// Each live track has a sub-pixel position and the descriptor of the keypoint that last confirmed
+// it. Per frame:
+//  1. Prediction: the last frame-to-frame motion (an affine fit to the tracks that survived it;
+//     the identity at first) moves every track's position.
+//  2. Refinement: pyramidal Lucas–Kanade (image_pyramid.h, kernels::f32_lk_*: bilinear sampling,
+//     gain/bias-compensated residual) from the previous frame to this one, starting at the
+//     prediction; a track ends unless it converges in view with a well-conditioned template
+//     (smallest structure-tensor eigenvalue) at least border_px inside the frame, its patch correlates with the previous one and the
+//     backward refinement returns within max_fb_error_px of where it started.
+//  3. Recovery: when fewer than recovery_fraction of the tracks survive (fast motion, a cut), the
+//     tracks' descriptors are matched to this frame's keypoints (MnnMatcher, the global match of
+//     the mnn tracker), a RANSAC homography of those matches becomes the prediction and the lost
+//     tracks are refined again from it. A cut gives no homography: its tracks end.
+//  4. Association (guided matching): a grid over this frame's keypoints gives each refined track
+//     the nearest keypoint within match_radius_px whose descriptor has cosine similarity
+//     >= min_cossim with the track's; it confirms the track (its descriptor becomes the track's),
+//     and the track keeps its refined position, not the keypoint's. A track without one lives on
+//     Lucas–Kanade alone (its patch checks above still apply) for at most max_unconfirmed frames
+//     in a row, then ends.
+//  5. Geometry: RANSAC (`verification`, fundamental matrix by default) over the tracks' previous
+//     and new positions; outliers end and are not reported.
+//  6. New tracks: keypoints no track claimed (border_px inside the frame), best score first, start tracks while fewer than
+//     max_tracks live, none within min_track_distance_px of a live track or of another new one.
+// A track is reported from the first frame it is refined into: [id, x, y, prev_x, prev_y, age,
+// inlier = true], age 1 on its first report; its id (a monotonic counter, never reused) is drawn
+// then. A frame of another size than the previous one ends every track (the next frame starts
+// afresh).
+//
+// Storage (two pyramids, track and keypoint tables, matcher and RANSAC scratch) is planned at
+// construction for max_width x max_height frames and `capacity` keypoints; update() never
+// allocates and runs on the calling thread only (results do not depend on any thread count).
+//
+//   LkTracker tracker(LkTrackerOptions{});
+//   TrackFrame out(tracker.capacity());
+//   for each frame: extract features of `grey`; Status s = tracker.update(features, grey, &out);
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>  // before runtime/features.h, which uses size_t without it
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "runtime/features.h"
+#include "runtime/image/gray_image.h"
+#include "runtime/kernels/lk_refine.h"
+#include "runtime/match/matches.h"
+#include "runtime/match/mnn_matcher.h"
+#include "runtime/status.h"
+#include "runtime/track/geometric_verifier.h"
+#include "runtime/track/image_pyramid.h"
+#include "runtime/track/point_grid.h"
+#include "runtime/track/track_frame.h"
+
+namespace xfeat {
+
+struct LkTrackerOptions {
+  int capacity = kDefaultTopK;  // keypoints per frame, and the most points one frame reports
+  int max_tracks = 2048;        // live tracks at once (<= capacity)
+  int max_width = 480, max_height = 360;  // the largest frame (the pyramids' storage)
+
+  // Lucas–Kanade.
+  int levels = 4;  // pyramid levels: 3 halvings follow about 8x the window's reach
+  kernels::LkParams lk;
+  float min_eigenvalue = 0.5f;    // (grey level / px)^2 per pixel: weaker templates do not track
+  float min_correlation = 0.7f;   // patch correlation (gain/bias invariant) a refined point must keep
+  float max_fb_error_px = 0.5f;   // forward-backward: the backward refinement must return this close
+  // Tracks end (and none start) this close to the frame's edge: a window reaching past the edge
+  // reads replicated border pixels that do not move with the scene (measured on the dev sets:
+  // 99.2% within 1 px inside 10 px of the edge, 82-92% closer).
+  float border_px = 10.0f;
+
+  // Association and recovery.
+  float match_radius_px = 3.0f;   // a confirming keypoint lies this close to the refined position
+  float min_cossim = 0.7f;        // and is this similar in descriptor to the track
+  int max_unconfirmed = 6;        // frames in a row a track may live on Lucas–Kanade alone
+  float recovery_fraction = 0.5f; // fewer survivors than this fraction: global match and retry
+  RansacOptions recovery_ransac = recovery_defaults();
+
+  // Geometry and new tracks.
+  GeometryModel verification = GeometryModel::kFundamental8Point;
+  RansacOptions ransac = verification_defaults();
+  float min_track_distance_px = 5.0f;
+
+  static RansacOptions recovery_defaults();      // homography, 3 px
+  static RansacOptions verification_defaults();  // 1 px, 200 iterations
+};
+
+class LkTracker {
+ public:
+  using TrackId = decltype(TrackedPoint::track_id);
+  static constexpr TrackId kNoTrackId = std::numeric_limits<TrackId>::max();
+
+  explicit LkTracker(const LkTrackerOptions& options = LkTrackerOptions());
+  const LkTrackerOptions& options() const { return options_; }
+  int capacity() const { return options_.capacity; }
+
+  // Tracks into `frame` (the grey frame `current` was extracted from, at most max_width x
+  // max_height, keypoints in its pixels) and writes this frame's tracked points to out, in the
+  // order of the tracks' creation. Sets out->frame (updates since construction, from 0), count and
+  // points; no homography or confidence. current.count <= capacity(); out->capacity() >= capacity().
+  Status update(const Features& current, const image::GrayView& frame, TrackFrame* out);
+
+  // Ends every track: the next update() starts afresh. Ids stay unique.
+  void reset();
+
+  // The id the next reported track will get (ids handed out so far: 0 .. next_track_id() - 1).
+  TrackId next_track_id() const { return next_track_id_; }
+  int live_tracks() const { return track_count_; }
+
+  // Storage reserved by the constructor (pyramids and tables), bytes.
+  size_t pyramid_bytes() const { return pyramids_[0].bytes() + pyramids_[1].bytes(); }
+
+ private:
+  // Refines point (px, py) of `from` into `to` from the guess (gx, gy), coarse to fine; true when
+  // every check of step 2 but the backward one passes. Writes the position and patch correlation.
+  bool refine(const ImagePyramid& from, const ImagePyramid& to, float px, float py, float gx, float gy, float* qx,
+              float* qy);
+  // Steps 1-2 for track i from the prediction `motion` (2x3 affine, row-major).
+  bool propagate(int i, const double* motion);
+  void recover(const Features& current);
+  void associate(const Features& current);
+  Status verify();
+  void fit_motion();
+  void start_tracks(const Features& current);
+  bool inside(const ImagePyramid& frame, float x, float y) const;
+
+  LkTrackerOptions options_;
+  ImagePyramid pyramids_[2];
+  int prev_ = 0;  // which pyramid holds the previous frame
+  bool has_prev_ = false;
+  std::vector<float> scratch_;  // kernels::lk_scratch_floats
+  void (*iterate_)(const kernels::LkPlane&, const kernels::LkTemplate&, const float*, float, float,
+                   const kernels::LkParams&, kernels::LkResult*);
+
+  // Live tracks [max_tracks], in creation order.
+  int track_count_ = 0;
+  std::vector<float> x_, y_;
+  std::vector<float> descriptors_;  // [max_tracks][64]
+  std::vector<TrackId> ids_;        // kNoTrackId until first reported
+  std::vector<int32_t> ages_;       // frames reported in a row
+  std::vector<int32_t> unconfirmed_;
+  // This frame's refinement of each track.
+  std::vector<float> new_x_, new_y_;
+  std::vector<uint8_t> alive_;
+
+  PointGrid keypoint_grid_, track_grid_;
+  std::vector<uint8_t> claimed_;       // [capacity] keypoints confirming a track this frame
+  std::vector<int32_t> new_owner_;     // [cells] new-track spacing grid, -1 = empty
+  int spacing_cols_ = 0, spacing_rows_ = 0;
+  float spacing_cell_ = 1;
+
+  MnnMatcher matcher_;
+  Matches matches_;
+  GeometricVerifier verifier_;
+  std::vector<Eigen::Vector2d> p0_, p1_;
+  std::vector<int32_t> verified_track_;  // which track each correspondence is
+  std::vector<uint8_t> inliers_;
+  double motion_[6] = {1, 0, 0, 0, 1, 0};  // last frame-to-frame affine, the next prediction
+
+  TrackId next_track_id_ = 0;
+  uint64_t frame_index_ = 0;
+};
+
+}  // namespace xfeat
