@@ -13,11 +13,11 @@ namespace {
 
 constexpr char kHelp[] =
     "usage: xfeat track [--source URI] [--out -|FILE|tcp://HOST:PORT] [--format jsonl|bin]\n"
-    "                   [--draw DIR] [--reference-frame N [--star]] [--max-frames N] [--top-k N]\n"
-    "                   [--min-cossim C] [--verify none|homography|fundamental] [--quiet]\n"
+    "                   [--draw DIR] [--tracker lk|mnn] [--reference-frame N [--star]] [--max-frames N]\n"
+    "                   [--top-k N] [--min-cossim C] [--verify none|homography|fundamental] [--quiet]\n"
     "\n"
-    "Extracts XFeat features from every frame, matches each frame to the previous one (or to a\n"
-    "reference frame) and streams the tracked matches (docs/stream-format.md).\n"
+    "Extracts XFeat features from every frame, tracks them from the previous frame (or matches each\n"
+    "frame to a reference frame) and streams the tracked points (docs/stream-format.md).\n"
     "\n"
     "  --source URI     images:DIR            image files in sorted name order\n"
     "                   raw:FILE:WxH:FORMAT   raw GREY|YUYV|UYVY|NV12 frames, FILE - is stdin\n"
@@ -28,8 +28,13 @@ constexpr char kHelp[] =
     "                   connect; a slow client loses frames, counted, and never stalls tracking)\n"
     "  --format F       jsonl (default) or bin (binary frames with CRC32)\n"
     "  --draw DIR       write a PNG per frame with track trails into DIR (created if missing)\n"
+    "  --tracker T      lk (default): sub-pixel Lucas-Kanade tracks from frame to frame, confirmed\n"
+    "                   by XFeat keypoints near them, re-found by descriptor matching after fast\n"
+    "                   motion or a cut, RANSAC outliers dropped; new tracks start on unclaimed\n"
+    "                   keypoints. mnn: each frame's keypoints matched to the previous frame's by\n"
+    "                   mutual nearest neighbours, as the published XFeat (positions are keypoints)\n"
     "  --reference-frame N   match every frame to frame N and report the homography to it; frames\n"
-    "                   before N are read, not tracked\n"
+    "                   before N are read, not tracked (matches: --tracker lk does not apply)\n"
     "  --star           with --reference-frame only: semi-dense XFeat* matches to frame N (match_star:\n"
     "                   scales 0.6 and 1.3, top-k 10000): x, y refined in each frame, prev_x, prev_y\n"
     "                   frame N's cell position, a confidence per match in the stream; frame N's dense\n"
@@ -38,11 +43,37 @@ constexpr char kHelp[] =
     "                   frame to frame. --top-k and --min-cossim do not apply\n"
     "  --max-frames N   stop after N frames\n"
     "  --top-k N        keypoints per frame (default and maximum: the build's capacity)\n"
-    "  --min-cossim C   minimum descriptor similarity of a match (default none; 0.82 in reference mode)\n"
-    "  --verify G       flag inliers by a RANSAC homography or fundamental matrix (default none)\n"
+    "  --min-cossim C   mnn: minimum descriptor similarity of a match (default none; 0.82 in reference\n"
+    "                   mode); lk: of a confirming keypoint to its track (default 0.7)\n"
+    "  --verify G       mnn: flag inliers by a RANSAC homography or fundamental matrix (default\n"
+    "                   none); lk: drop the outliers of this model from the tracks (default\n"
+    "                   fundamental)\n"
     "  --quiet          no progress lines on stderr, only the final summary\n"
     "Frames of another size are resized to the graph's frame size; coordinates in the stream are\n"
     "in the source frame's pixels.\n";
+
+// --tracker: lk unless a reference-frame mode asks for matches.
+Status parse_tracker(const CommandLine& cl, bool* lk) {
+  const std::string tracker = cl.get("--tracker", cl.has("--reference-frame") ? "mnn" : "lk");
+  if (tracker != "lk" && tracker != "mnn") return Status::error("--tracker takes lk or mnn, got '%s'", tracker.c_str());
+  *lk = tracker == "lk";
+  if (*lk && cl.has("--reference-frame"))
+    return Status::error("--reference-frame matches frames to a reference: use it with --tracker mnn");
+  return Status::ok();
+}
+
+// What the command line sets of the lk tracker: the same --min-cossim and --verify, other defaults.
+Status parse_lk_options(const CommandLine& cl, LkTrackerOptions* lk) {
+  Status s = cl.get_float("--min-cossim", lk->min_cossim, -1.0f, 1.0f, &lk->min_cossim);
+  const std::string verify = cl.get("--verify", "fundamental");
+  if (verify == "none")
+    lk->verification = GeometryModel::kNone;
+  else if (verify == "homography")
+    lk->verification = GeometryModel::kHomography;
+  else if (verify != "fundamental" && s)
+    s = Status::error("--verify takes none, homography or fundamental, got '%s'", verify.c_str());
+  return s;
+}
 
 Status parse_options(const CommandLine& cl, ExtractorOptions* ex, TrackerOptions* tr, int* reference_frame,
                      int* max_frames) {
@@ -74,7 +105,8 @@ int track_command(int argc, char** argv) {
   Status s = cl.parse(argc, argv,
                       {{"--source", true}, {"--out", true}, {"--format", true}, {"--draw", true},
                        {"--reference-frame", true}, {"--star", false}, {"--max-frames", true}, {"--top-k", true},
-                       {"--min-cossim", true}, {"--verify", true}, {"--quiet", false}, {"--help", false}});
+                       {"--min-cossim", true}, {"--verify", true}, {"--tracker", true}, {"--quiet", false},
+                       {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -82,7 +114,11 @@ int track_command(int argc, char** argv) {
   ExtractorOptions ex_options;
   TrackerOptions tr_options;
   int reference_frame = -1, max_frames = 0;
+  LkTrackerOptions lk_options;
+  bool lk = false;
+  if (s) s = parse_tracker(cl, &lk);
   if (s) s = parse_options(cl, &ex_options, &tr_options, &reference_frame, &max_frames);
+  if (s && lk) s = parse_lk_options(cl, &lk_options);
   stream::StreamFormat format = stream::StreamFormat::kJsonl;
   const std::string format_name = cl.get("--format", "jsonl");
   if (s && format_name == "bin")
@@ -106,6 +142,8 @@ int track_command(int argc, char** argv) {
   options.draw_dir = cl.get("--draw");
   options.extractor = ex_options;
   options.tracker = tr_options;
+  options.use_lk = lk;
+  options.lk_tracker = lk_options;
   options.reference_frame = reference_frame;
   options.star = cl.has("--star");
   options.max_frames = static_cast<uint64_t>(max_frames);

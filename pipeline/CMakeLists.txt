@@ -1,6 +1,7 @@
 # Source to tracks to stream, as a library: the loop of `xfeat track`, for programs of their own.
 add_library(xfeat_pipeline STATIC
   frame_feed.cc
+  lk_track_pipeline.cc
   source_pixels.cc
   sparse_track_pipeline.cc
   star_track_pipeline.cc

@@ -1,4 +1,5 @@
-// What `xfeat track` runs on each frame it tracks: sparse XFeat (Extractor + Tracker, to the
+// What `xfeat track` runs on each frame it tracks: sparse XFeat with Lucas–Kanade tracks
+// (Extractor + LkTracker, frame to frame), sparse XFeat matches (Extractor + Tracker, to the
 // previous frame or to a reference frame) or semi-dense XFeat* (DenseExtractor +
 // StarReferenceTracker, to a reference frame only). The command's loop (source, sink, drawing,
 // summary) is the same for both. Storage is reserved when a pipeline is made; track() does not
@@ -11,6 +12,7 @@
 #include "runtime/extractor.h"
 #include "runtime/image/gray_image.h"
 #include "runtime/status.h"
+#include "runtime/track/lk_tracker.h"
 #include "runtime/track/track_frame.h"
 #include "runtime/track/tracker.h"
 
@@ -36,6 +38,11 @@ class TrackPipeline {
 
 std::unique_ptr<TrackPipeline> make_sparse_track_pipeline(const ExtractorOptions& extractor,
                                                           const TrackerOptions& tracker);
+
+// Sub-pixel Lucas–Kanade tracks confirmed by XFeat keypoints (`xfeat track --tracker lk`, the
+// default); the pyramids are planned for the graph's frame size.
+std::unique_ptr<TrackPipeline> make_lk_track_pipeline(const ExtractorOptions& extractor,
+                                                      const LkTrackerOptions& tracker);
 
 // XFeat* reference-frame tracking with the real-time demo's homography settings.
 std::unique_ptr<TrackPipeline> make_star_track_pipeline();

@@ -28,7 +28,9 @@ TrackSession::~TrackSession() { close(); }
 Status TrackSession::open(const TrackSessionOptions& options) {
   options_ = options;
   if (options_.reference_frame >= 0) options_.tracker.mode = TrackingMode::kReferenceFrame;
+  const bool lk = options_.use_lk && !options_.star && options_.reference_frame < 0;
   pipeline_ = options_.star ? make_star_track_pipeline()
+              : lk          ? make_lk_track_pipeline(options_.extractor, options_.lk_tracker)
                             : make_sparse_track_pipeline(options_.extractor, options_.tracker);
   Status s = feed_.open(options_.source, pipeline_->frame_width(), pipeline_->frame_height());
   if (s) s = feed_.next(&frame_);

@@ -35,7 +35,11 @@ struct TrackSessionOptions {
   stream::StreamFormat format = stream::StreamFormat::kJsonl;
   std::string draw_dir;               // a PNG per frame with track trails, when not empty
   ExtractorOptions extractor;
-  TrackerOptions tracker;
+  TrackerOptions tracker;             // the mnn tracker's (use_lk false, or a reference frame)
+  // Frame-to-frame tracking by Lucas–Kanade tracks confirmed by keypoints (LkTracker) rather than
+  // by mutual nearest-neighbour matches (Tracker, `--tracker mnn`); reference-frame modes match.
+  bool use_lk = false;
+  LkTrackerOptions lk_tracker;
   int reference_frame = -1;           // >= 0: match every frame to this one
   bool star = false;                  // XFeat* semi-dense matches to the reference frame
   uint64_t max_frames = 0;            // 0: until the source ends

@@ -28,6 +28,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "platform/io/image_file.h"
@@ -79,7 +80,7 @@ TEST(TrackCli, HelpDescribesEveryOption) {
   const auto r = run_command(kXfeat + " track --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* option : {"--source", "--out", "--format", "--draw", "--reference-frame", "--star",
-                             "--max-frames", "--top-k", "--min-cossim", "--verify", "--quiet"})
+                             "--max-frames", "--top-k", "--min-cossim", "--verify", "--tracker", "--quiet"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
@@ -221,7 +222,8 @@ TEST(TrackCli, ReferenceFrameModeReportsHomographiesAndFixedReferencePoints) {
 void expect_some_inliers(const std::string& model) {
   XFEAT_REQUIRE_SHARED(dir, kTum);
   const int frames = testing::frames_for_run(5, 3);  // frame 0 has no matches: 4 (2) matched frames
-  const TrackRun run = run_track(dir, "--verify " + model + " --max-frames " + std::to_string(frames));
+  // The mnn tracker flags outliers; the lk tracker drops them (TrackCli.LkTrackerIsTheDefault...).
+  const TrackRun run = run_track(dir, "--tracker mnn --verify " + model + " --max-frames " + std::to_string(frames));
   ASSERT_RUN_OK(run);
   ASSERT_EQ(run.frames.size(), static_cast<size_t>(frames));
   size_t inliers = 0, total = 0;
@@ -232,6 +234,66 @@ void expect_some_inliers(const std::string& model) {
   ASSERT_GT(total, 1000u);
   EXPECT_GT(inliers, total / 2) << model << ": most matches of a static scene fit the model";
   EXPECT_LT(inliers, total) << model << ": some matches are rejected";
+}
+
+// `--tracker mnn` is the published matcher: on the golden pair tum_00 -> tum_05 (480x360, nothing
+// resized) its one matched frame is the golden MNN match set, as keypoint-position pairs (>= 99% in
+// common, the golden README's tolerance for a faithful port). Byte-identity of the whole TUM stream
+// with the code before the lk tracker was checked by hand (bench/README.md, Tracking cost).
+TEST(TrackCli, MnnTrackerReportsTheGoldenMnnMatches) {
+  XFEAT_REQUIRE_SHARED(a_pgm, "golden/tum_00.pgm");
+  XFEAT_REQUIRE_SHARED(b_pgm, "golden/tum_05.pgm");
+  XFEAT_REQUIRE_SHARED(matches_path, "golden/tum_00__tum_05/mnn_matches.npy");
+  const std::string root = testing::shared_root() + "/golden/";
+  io::NpyArray k0, k1, golden;
+  ASSERT_TRUE(io::read_npy(root + "tum_00/keypoints.npy", &k0).is_ok());
+  ASSERT_TRUE(io::read_npy(root + "tum_05/keypoints.npy", &k1).is_ok());
+  ASSERT_TRUE(io::read_npy(matches_path, &golden).is_ok());
+  const std::string dir = make_temp_dir("golden_pair");
+  ASSERT_EQ(run_command("cp " + a_pgm + " " + dir + "/0.pgm && cp " + b_pgm + " " + dir + "/1.pgm").exit_code, 0);
+  const TrackRun run = run_track(dir, "--tracker mnn");
+  ASSERT_RUN_OK(run);
+  ASSERT_EQ(run.frames.size(), 2u);
+  std::set<std::tuple<long, long, long, long>> got;  // positions in thousandths, as the stream has them
+  auto milli = [](double v) { return std::lround(v * 1000); };
+  for (const TrackedPoint& p : run.frames[1].tracks) got.emplace(milli(p.prev_x), milli(p.prev_y), milli(p.x), milli(p.y));
+  int found = 0;
+  const int64_t n = golden.shape[0];
+  for (int64_t m = 0; m < n; ++m) {
+    const int i = golden.i32[2 * m], j = golden.i32[2 * m + 1];
+    found += got.count({milli(k0.f32[2 * i]), milli(k0.f32[2 * i + 1]), milli(k1.f32[2 * j]), milli(k1.f32[2 * j + 1])});
+  }
+  EXPECT_GE(found, 0.99 * n) << found << " of " << n << " golden matches";
+  EXPECT_LE(std::abs(static_cast<long>(got.size()) - n), 0.01 * n) << got.size() << " matches, golden " << n;
+}
+
+// Without --tracker the tracks are Lucas–Kanade's: sub-pixel positions, outliers dropped (every
+// point reported is an inlier, also under --verify), and a track continues from its own position.
+TEST(TrackCli, LkTrackerIsTheDefaultAndDropsOutliers) {
+  XFEAT_REQUIRE_SHARED(dir, kTum);
+  const int frames = testing::frames_for_run(5, 3);
+  const TrackRun run = run_track(dir, "--verify homography --max-frames " + std::to_string(frames));
+  ASSERT_RUN_OK(run);
+  ASSERT_EQ(run.frames.size(), static_cast<size_t>(frames));
+  size_t total = 0, sub_pixel = 0;
+  for (const StreamFrame& f : run.frames) {
+    for (const TrackedPoint& p : f.tracks) {
+      EXPECT_TRUE(p.inlier);
+      EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+      // TUM's 640x480 is 4/3 of the 480x360 frame: keypoints sit on multiples of 4/3.
+      const double fx = p.x * 0.75 - std::round(p.x * 0.75);
+      sub_pixel += std::fabs(fx) > 0.01;
+    }
+    total += f.tracks.size();
+  }
+  ASSERT_GT(total, 1000u);
+  EXPECT_GT(sub_pixel, total / 2) << "refined positions are not the keypoints' pixels";
+  const auto bad = run_command(kXfeat + " track --source images:" + dir + " --tracker lk --reference-frame 0");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--tracker mnn"), std::string::npos) << bad.err;
+  const auto unknown = run_command(kXfeat + " track --source images:" + dir + " --tracker klt");
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("lk or mnn"), std::string::npos) << unknown.err;
 }
 
 TEST(TrackCli, VerifyHomographyFlagsInliers) { expect_some_inliers("homography"); }

@@ -6,9 +6,11 @@
 
 #include <vector>
 
+#include "runtime/track/lk_tracker.h"
 #include "runtime/track/tracker.h"
 #include "tests/support/allocation_counter.h"
 #include "tests/track/synthetic_sequence.h"
+#include "tests/track/textured_scene.h"
 
 namespace xfeat {
 namespace {
@@ -72,6 +74,50 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{TrackingMode::kPreviousFrame, GeometryModel::kFundamental8Point},
                       Case{TrackingMode::kPreviousFrame, GeometryModel::kFundamental7Point},
                       Case{TrackingMode::kReferenceFrame, GeometryModel::kHomography}));
+
+// The Lucas–Kanade tracker through every path: tracks refined and confirmed, a jump that needs the
+// global match, a cut, a frame of another size, reset.
+TEST(LkTrackerNoAllocation, UpdateDoesNotAllocate) {
+  testing::TexturedScene scene(13, 1200);
+  constexpr int kW = 480, kH = 360;
+  std::vector<Features> features(kFrames + 2, Features(kCapacity));
+  std::vector<image::GrayImage> images(kFrames + 2);
+  for (int t = 0; t < kFrames; ++t) {
+    const double jump = t == 3 ? 40 : 0;  // frame 3: beyond the prediction's reach
+    const Eigen::Matrix3d h = testing::canvas_to_frame(4.0 * t + jump, -2.0 * t, 0.01 * t);
+    scene.render(h, kW, kH, &images[t]);
+    scene.features(h, kW, kH, &features[t]);
+  }
+  testing::TexturedScene other(14, 1200);
+  other.render(testing::canvas_to_frame(0, 0), kW, kH, &images[kFrames]);
+  other.features(testing::canvas_to_frame(0, 0), kW, kH, &features[kFrames]);
+  scene.render(testing::canvas_to_frame(0, 0), 320, 240, &images[kFrames + 1]);
+  scene.features(testing::canvas_to_frame(0, 0), 320, 240, &features[kFrames + 1]);
+
+  for (GeometryModel model : {GeometryModel::kFundamental8Point, GeometryModel::kHomography, GeometryModel::kNone}) {
+    LkTrackerOptions options;
+    options.capacity = kCapacity;
+    options.verification = model;
+    AllocationCounter::start();
+    LkTracker tracker(options);
+    TrackFrame out(kCapacity);
+    AllocationCounter::stop();
+    EXPECT_GT(AllocationCounter::count(), 0);
+
+    AllocationCounter::start();
+    int tracked = 0;
+    for (int t = 0; t < kFrames + 2; ++t) {
+      ASSERT_TRUE(tracker.update(features[t], image::view_of(images[t]), &out).is_ok());
+      tracked += out.count;
+    }
+    tracker.reset();
+    ASSERT_TRUE(tracker.update(features[0], image::view_of(images[0]), &out).is_ok());
+    AllocationCounter::stop();
+    const long during = AllocationCounter::count();
+    EXPECT_GT(tracked, 300 * (kFrames - 1));
+    EXPECT_EQ(during, 0) << "update() allocated " << during << " times";
+  }
+}
 
 }  // namespace
 }  // namespace xfeat
