@@ -17,6 +17,7 @@
 #include "cli/image_frame.h"
 #include "runtime/extractor.h"
 #include "runtime/threads/thread_pool.h"
+#include "runtime/track/lk_tracker.h"
 #include "runtime/track/tracker.h"
 #include "xfeat_model.h"
 
@@ -25,13 +26,14 @@ namespace {
 
 constexpr char kHelp[] =
     "usage: xfeat bench [--size WxH] [--threads N] [--frames N] [--warmup N] [--image FILE]\n"
-    "                   [--extract-only] [--star] [--json]\n"
+    "                   [--extract-only] [--star] [--tracker lk|mnn] [--json]\n"
     "\n"
     "Times this build on this machine, as numbers (medians, never pass/fail):\n"
     "  extraction  the extractor (network and keypoint selection) on one frame, N times: median and\n"
     "              90th percentile per frame, and each layer's median time with the kernel it runs\n"
     "  end to end  N frames of a sequence, each extracted, matched to the previous frame and tracked\n"
-    "              (the `xfeat track` loop without I/O): median, p90 and FPS\n"
+    "              (the `xfeat track` loop without I/O): median, p90 and FPS, and the tracking step\n"
+    "              alone (everything after extraction): median\n"
     "and the arena bytes, peak RSS and the kernels the generated graph calls.\n"
     "  --size WxH     frame size; graphs are fixed at build time (XFEAT_FRAME_SIZE), so only the\n"
     "                 built size exists and any other is an error (default: the built size)\n"
@@ -44,6 +46,7 @@ constexpr char kHelp[] =
     "  --extract-only only the extraction part: each frame's work is one extract() (post-processing\n"
     "                 included) and nothing else, e.g. to count one extraction's instructions as the\n"
     "                 difference of --frames 2 and --frames 1 runs with --warmup 0\n"
+    "  --tracker T    the end-to-end part's tracker, as xfeat track's: lk (default) or mnn\n"
     "  --json         one JSON object on stdout instead of text\n"
     "  --star         XFeat* instead: time per frame pair (N pairs), the default frame paired with\n"
     "                 golden/tum_05.pgm, an --image with a copy of itself shifted by a few pixels\n";
@@ -137,7 +140,7 @@ std::vector<std::string> kernel_names(const GraphDesc& g) {
 int bench_command(int argc, char** argv) {
   CommandLine cl;
   Status s = cl.parse(argc, argv, {{"--frames", true}, {"--warmup", true}, {"--image", true}, {"--json", false},
-                                   {"--star", false}, {"--size", true}, {"--threads", true},
+                                   {"--star", false}, {"--tracker", true}, {"--size", true}, {"--threads", true},
                                    {"--extract-only", false}, {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
@@ -224,7 +227,8 @@ int bench_command(int argc, char** argv) {
   const int keypoints = features.count;
 
   // End to end: a sequence, each frame extracted, matched to the previous one and tracked.
-  double e2e_median = 0, e2e_p90 = 0, matches_median = 0;
+  double e2e_median = 0, e2e_p90 = 0, matches_median = 0, track_median = 0;
+  const std::string tracker_name = cl.get("--tracker", "lk");
   std::string sequence;
   if (!extract_only) {
     std::vector<image::GrayImage> seq;
@@ -242,27 +246,37 @@ int bench_command(int argc, char** argv) {
       for (int k = 0; k < 8; ++k) seq.push_back(shifted_frame(img.frame, 2 * k, k));  // a slow pan
       sequence = source + " shifted 2 px right, 1 px down per frame (8 frames, cycled)";
     }
+    if (tracker_name != "lk" && tracker_name != "mnn")
+      return fail("bench", Status::error("--tracker takes lk or mnn, got '%s'", tracker_name.c_str()));
+    const bool lk = tracker_name == "lk";
     Tracker tracker{TrackerOptions{}};
+    LkTrackerOptions lk_options;
+    lk_options.max_width = extractor.frame_width(), lk_options.max_height = extractor.frame_height();
+    LkTracker lk_tracker(lk_options);
     TrackFrame tracked(tracker.capacity());
-    std::vector<double> e2e, matches;
+    std::vector<double> e2e, matches, tracking;
     e2e.reserve(static_cast<size_t>(frames));
+    tracking.reserve(static_cast<size_t>(frames));
     for (int i = 0; i < warmup + frames; ++i) {
       const image::GrayImage& frame = seq[static_cast<size_t>(i) % seq.size()];
       // A cycled sequence jumps back to its start: forget the frame before, as at a cut.
-      if (i % seq.size() == 0) tracker.reset();
+      if (i % seq.size() == 0) tracker.reset(), lk_tracker.reset();
       const auto t0 = std::chrono::steady_clock::now();
       s = extractor.extract(image::view_of(frame), features);
-      if (s) s = tracker.update(features, &tracked);
+      const auto extracted = std::chrono::steady_clock::now();
+      if (s) s = lk ? lk_tracker.update(features, image::view_of(frame), &tracked) : tracker.update(features, &tracked);
       const auto t1 = std::chrono::steady_clock::now();
       if (!s) return fail("bench", s);
       if (i < warmup || i % seq.size() == 0) continue;  // a first frame has nothing to match
       e2e.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      tracking.push_back(std::chrono::duration<double, std::milli>(t1 - extracted).count());
       matches.push_back(tracked.count);
     }
     if (e2e.empty()) return fail("bench", Status::error("--frames %d is too few for the end-to-end part", frames));
     e2e_median = percentile(e2e, 0.5);
     e2e_p90 = percentile(e2e, 0.9);
     matches_median = percentile(matches, 0.5);
+    track_median = percentile(tracking, 0.5);
   }
   const double fps = 1000.0 / (extract_only ? median : e2e_median);
 
@@ -281,8 +295,9 @@ int bench_command(int argc, char** argv) {
       std::printf("\"extract_only\": true, \"fps\": %.2f, ", fps);
     else
       std::printf("\"extract_only\": false, \"e2e_ms_median\": %.3f, \"e2e_ms_p90\": %.3f, \"fps\": %.2f, "
-                  "\"matches_median\": %.0f, \"sequence\": \"%s\", ",
-                  e2e_median, e2e_p90, fps, matches_median, json_escape(sequence).c_str());
+                  "\"matches_median\": %.0f, \"tracker\": \"%s\", \"track_ms_median\": %.3f, \"sequence\": \"%s\", ",
+                  e2e_median, e2e_p90, fps, matches_median, tracker_name.c_str(), track_median,
+                  json_escape(sequence).c_str());
     std::printf("\"arena_bytes\": %zu, \"scratch_bytes\": %zu, \"peak_rss_kb\": %ld, \"image\": \"%s\", \"layers\": [",
                 g.arena_bytes, extractor.scratch_bytes(), usage.ru_maxrss, json_escape(source).c_str());
     for (int op = 0; op < g.op_count; ++op) {
@@ -302,9 +317,9 @@ int bench_command(int argc, char** argv) {
                 "keypoint selection %.2f ms\n",
                 median, p90, frames, 1000.0 / median, keypoints, network_median, median - network_median);
     if (!extract_only)
-      std::printf("  end to end (extract, match to previous, track): median %.2f ms, p90 %.2f ms (%.1f FPS), "
-                  "%.0f matches; sequence %s\n",
-                  e2e_median, e2e_p90, fps, matches_median, sequence.c_str());
+      std::printf("  end to end (extract, track from previous, --tracker %s): median %.2f ms, p90 %.2f ms (%.1f FPS), "
+                  "%.0f tracked points, tracking step median %.2f ms; sequence %s\n",
+                  tracker_name.c_str(), e2e_median, e2e_p90, fps, matches_median, track_median, sequence.c_str());
     std::printf("  arena %zu bytes, keypoint scratch %zu bytes, peak RSS %ld kB\n", g.arena_bytes,
                 extractor.scratch_bytes(), usage.ru_maxrss);
     std::printf("  per layer (median ms; split over threads by):\n");

@@ -30,6 +30,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
     arm/f32_conv3x3s1p1__neon_8x12.cc
     arm/f32_conv3x3s2p1__neon_8x12.cc
     arm/f32_linear__neon_8x8.cc
+    arm/f32_lk_iterate__neon_x4.cc
     arm/f32_resize_bilinear__neon_x4.cc
     arm/f32_resize_bilinear_scaled__neon_x4.cc
     arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc)

@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include "runtime/kernels/generic/kernels.h"
+#if defined(__aarch64__)
+#include "runtime/kernels/arm/kernels_neon.h"
+#endif
 
 namespace xfeat {
 namespace {
@@ -42,7 +45,11 @@ LkTracker::LkTracker(const LkTrackerOptions& options)
                              kernels::lk_required_pad(std::max(options.lk.half_window, 1))),
                 ImagePyramid(options.max_width, options.max_height, options.levels,
                              kernels::lk_required_pad(std::max(options.lk.half_window, 1)))},
+#if defined(__aarch64__)  // the aarch64 build compiles the NEON kernels (runtime/kernels/CMakeLists.txt)
+      iterate_(&kernels::f32_lk_iterate__neon_x4),
+#else
       iterate_(&kernels::f32_lk_iterate__generic),
+#endif
       keypoint_grid_(std::max(options.capacity, 0), options.max_width, options.max_height,
                      std::max(options.match_radius_px, 4.0f)),
       track_grid_(std::clamp(options.max_tracks, 0, std::max(options.capacity, 0)), options.max_width,
@@ -73,9 +80,9 @@ void LkTracker::reset() {
   set_identity(motion_);
 }
 
-bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, float px, float py, float gx, float gy,
-                       float* qx, float* qy) {
-  const int levels = std::min(from.levels(), to.levels());
+bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int levels, float px, float py, float gx,
+                       float gy, float* qx, float* qy) {
+  levels = std::min({levels, from.levels(), to.levels()});
   const float top = 1.0f / static_cast<float>(1 << (levels - 1));
   float dx = (gx - px) * top, dy = (gy - py) * top;  // displacement on the current level
   kernels::LkTemplate t;
@@ -111,9 +118,10 @@ bool LkTracker::propagate(int i, const double* motion) {
   const ImagePyramid& prev = pyramids_[prev_];
   const ImagePyramid& cur = pyramids_[1 - prev_];
   float qx, qy, bx, by;
-  if (!refine(prev, cur, x, y, gx, gy, &qx, &qy)) return false;
-  // Backward from the refined point, the prediction's error carried back as the guess.
-  if (!refine(cur, prev, qx, qy, x + (qx - gx), y + (qy - gy), &bx, &by)) return false;
+  if (!refine(prev, cur, options_.levels, x, y, gx, gy, &qx, &qy)) return false;
+  // Backward from the refined point, on the finest fb_levels: the prediction's error carried back
+  // as the guess (a forward step gone wrong lands where the backward one cannot return).
+  if (!refine(cur, prev, options_.fb_levels, qx, qy, x + (qx - gx), y + (qy - gy), &bx, &by)) return false;
   const float fb2 = (bx - x) * (bx - x) + (by - y) * (by - y);
   if (!(fb2 <= options_.max_fb_error_px * options_.max_fb_error_px)) return false;
   new_x_[i] = qx, new_y_[i] = qy;

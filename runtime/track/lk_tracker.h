@@ -62,11 +62,14 @@ struct LkTrackerOptions {
   int max_width = 480, max_height = 360;  // the largest frame (the pyramids' storage)
 
   // Lucas–Kanade.
-  int levels = 4;  // pyramid levels: 3 halvings follow about 8x the window's reach
-  kernels::LkParams lk;
-  float min_eigenvalue = 0.5f;    // (grey level / px)^2 per pixel: weaker templates do not track
+  // Pyramid levels: 2 halvings reach about 4x the window beyond the motion prediction; each level
+  // costs every track one more refinement.
+  int levels = 3;
+  kernels::LkParams lk{/*half_window: 15x15*/ 7, /*max_iterations*/ 20, /*epsilon px*/ 0.01f};
+  float min_eigenvalue = 0.25f;   // (grey level / px)^2 per pixel: weaker templates do not track
   float min_correlation = 0.7f;   // patch correlation (gain/bias invariant) a refined point must keep
   float max_fb_error_px = 0.5f;   // forward-backward: the backward refinement must return this close
+  int fb_levels = 3;              // pyramid levels of the backward refinement
   // Tracks end (and none start) this close to the frame's edge: a window reaching past the edge
   // reads replicated border pixels that do not move with the scene (measured on the dev sets:
   // 99.2% within 1 px inside 10 px of the edge, 82-92% closer).
@@ -116,8 +119,8 @@ class LkTracker {
  private:
   // Refines point (px, py) of `from` into `to` from the guess (gx, gy), coarse to fine; true when
   // every check of step 2 but the backward one passes. Writes the position and patch correlation.
-  bool refine(const ImagePyramid& from, const ImagePyramid& to, float px, float py, float gx, float gy, float* qx,
-              float* qy);
+  bool refine(const ImagePyramid& from, const ImagePyramid& to, int levels, float px, float py, float gx, float gy,
+              float* qx, float* qy);
   // Steps 1-2 for track i from the prediction `motion` (2x3 affine, row-major).
   bool propagate(int i, const double* motion);
   void recover(const Features& current);
