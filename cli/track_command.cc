@@ -62,16 +62,24 @@ Status parse_tracker(const CommandLine& cl, bool* lk) {
   return Status::ok();
 }
 
+// --verify's model (`fallback` when absent): none, homography or fundamental (8-point).
+Status parse_verify(const CommandLine& cl, const char* fallback, GeometryModel* model) {
+  const std::string verify = cl.get("--verify", fallback);
+  if (verify == "none")
+    *model = GeometryModel::kNone;
+  else if (verify == "homography")
+    *model = GeometryModel::kHomography;
+  else if (verify == "fundamental")
+    *model = GeometryModel::kFundamental8Point;
+  else
+    return Status::error("--verify takes none, homography or fundamental, got '%s'", verify.c_str());
+  return Status::ok();
+}
+
 // What the command line sets of the lk tracker: the same --min-cossim and --verify, other defaults.
 Status parse_lk_options(const CommandLine& cl, LkTrackerOptions* lk) {
   Status s = cl.get_float("--min-cossim", lk->min_cossim, -1.0f, 1.0f, &lk->min_cossim);
-  const std::string verify = cl.get("--verify", "fundamental");
-  if (verify == "none")
-    lk->verification = GeometryModel::kNone;
-  else if (verify == "homography")
-    lk->verification = GeometryModel::kHomography;
-  else if (verify != "fundamental" && s)
-    s = Status::error("--verify takes none, homography or fundamental, got '%s'", verify.c_str());
+  if (s) s = parse_verify(cl, "fundamental", &lk->verification);
   return s;
 }
 
@@ -82,14 +90,10 @@ Status parse_options(const CommandLine& cl, ExtractorOptions* ex, TrackerOptions
   if (s) s = cl.get_int("--max-frames", 0, 1, 1 << 30, max_frames);
   if (s && *reference_frame >= 0) *tr = TrackerOptions::realtime_demo();
   if (s) s = cl.get_float("--min-cossim", tr->min_cossim, -1.0f, 1.0f, &tr->min_cossim);
-  const std::string verify = cl.get("--verify", "none");
-  if (verify == "homography")
-    tr->verification = GeometryModel::kHomography;
-  else if (verify == "fundamental")
-    tr->verification = GeometryModel::kFundamental8Point;
-  else if (verify != "none" && s)
-    s = Status::error("--verify takes none, homography or fundamental, got '%s'", verify.c_str());
-  if (s && *reference_frame >= 0 && verify != "none")
+  const GeometryModel before = tr->verification;
+  if (s) s = parse_verify(cl, "none", &tr->verification);
+  if (*reference_frame >= 0) tr->verification = before;  // the demo's homography, not a --verify
+  if (s && *reference_frame >= 0 && cl.get("--verify", "none") != "none")
     s = Status::error("--verify applies to frame-to-frame tracking; reference-frame mode always fits a homography");
   if (s && cl.has("--star") && *reference_frame < 0)
     s = Status::error("--star tracks to a reference frame only: add --reference-frame N (see --help)");

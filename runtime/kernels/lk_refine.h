@@ -72,6 +72,17 @@ inline bool lk_in_view(const LkPlane& plane, float x, float y) {
   return x >= -1.0f && y >= -1.0f && x <= static_cast<float>(plane.width) && y <= static_cast<float>(plane.height);
 }
 
+// The template's window arrays in scratch (lk_window_offset): centred values, x and y gradients.
+struct LkWindow {
+  int n;  // pixels per side
+  const float *values, *gx, *gy;
+};
+inline LkWindow lk_window(const LkTemplate& t, const float* scratch) {
+  const int n = 2 * t.half_window + 1;
+  const float* values = scratch + lk_window_offset(t.half_window);
+  return LkWindow{n, values, values + n * n, values + 2 * n * n};
+}
+
 // The window sums one iteration needs, J the current frame's window centred on the template's mean:
 // sum J, J^2, template * J, x gradient * J, y gradient * J.
 struct LkWindowSums {

@@ -15,12 +15,10 @@ void f32_lk_iterate__neon_x4(const LkPlane& cur, const LkTemplate& t, const floa
                              float guess_y, const LkParams& params, LkResult* result) {
   assert(scratch != nullptr && result != nullptr && t.half_window >= 1);
   assert(cur.pad >= lk_required_pad(t.half_window));
-  const int n = 2 * t.half_window + 1, area = n * n;
-  const float* values = scratch + lk_window_offset(t.half_window);
-  const float* gx = values + area;
-  const float* gy = gx + area;
+  const LkWindow win = lk_window(t, scratch);
+  const int n = win.n, stride = cur.stride;
+  const float *values = win.values, *gx = win.gx, *gy = win.gy;
   const float mean = t.mean;
-  const int stride = cur.stride;
   lk_iterate(cur, t, guess_x, guess_y, params, [&](const LkSampling& at) {
     const float32x4_t w00 = vdupq_n_f32(at.w00), w01 = vdupq_n_f32(at.w01);
     const float32x4_t w10 = vdupq_n_f32(at.w10), w11 = vdupq_n_f32(at.w11);

@@ -28,8 +28,8 @@
 //     the two would differ by up to 4 * FLT_EPSILON * sum over the 4 taps of |l_y * l_x * x|.
 //   lk_iterate (f32_lk_iterate__neon_x4): the window sums in four lanes and a scalar row tail, so
 //     each sum differs by rounding; tests/kernels/neon_lk_iterate_test.cc runs both from the same
-//     templates and guesses on real texture and requires the same status and iteration count and
-//     positions within 1e-3 level pixels (a typical difference is 1e-5: the sums' rounding moves a
+//     templates and guesses on a smooth texture and, where the generic kernel converges, requires the
+//     same status and iteration count and positions within 1e-3 level pixels (a typical difference is 1e-5: the sums' rounding moves a
 //     Gauss-Newton step by far less than the convergence epsilon of 0.01).
 //   The matcher's f32_similarity_tile__neon_4x16 (runtime/match/arm/): the convolution bound
 //     with K = 64 and no bias.
