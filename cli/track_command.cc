@@ -19,13 +19,13 @@ namespace {
 
 constexpr char kHelp[] =
     "usage: xfeat track [--source URI] [--out -|FILE|tcp://HOST:PORT] [--format jsonl|bin]\n"
-    "                   [--draw DIR] [--reference-frame N [--star]] [--max-frames N] [--top-k N]\n"
-    "                   [--min-cossim C] [--verify none|homography|fundamental] [--source-timeout S]\n"
-    "                   [--quiet] [--max-image-pixels N] [--view HOST:PORT [--view-fps N]] [--loop]\n"
-    "                   [--fps F]\n"
+    "                   [--draw DIR] [--tracker lk|mnn] [--reference-frame N [--star]] [--max-frames N]\n"
+    "                   [--top-k N] [--min-cossim C] [--verify none|homography|fundamental]\n"
+    "                   [--source-timeout S] [--quiet] [--max-image-pixels N]\n"
+    "                   [--view HOST:PORT [--view-fps N]] [--loop] [--fps F]\n"
     "\n"
-    "Extracts XFeat features from every frame, matches each frame to the previous one (or to a\n"
-    "reference frame) and streams the tracked matches (docs/stream-format.md).\n"
+    "Extracts XFeat features from every frame, tracks them from the previous frame (or matches each\n"
+    "frame to a reference frame) and streams the tracked points (docs/stream-format.md).\n"
     "\n"
     "  --source URI     images:DIR            image files in sorted name order\n"
     "                   raw:FILE:WxH:FORMAT   raw GREY|YUYV|UYVY|NV12 frames, FILE - is stdin\n"
@@ -38,8 +38,13 @@ constexpr char kHelp[] =
     "                   takes the slot of the one furthest behind)\n"
     "  --format F       jsonl (default) or bin (binary frames with CRC32)\n"
     "  --draw DIR       write a PNG per frame with track trails into DIR (created if missing)\n"
+    "  --tracker T      lk (default): sub-pixel Lucas-Kanade tracks from frame to frame, confirmed\n"
+    "                   by XFeat keypoints near them, re-found by descriptor matching after fast\n"
+    "                   motion or a cut, RANSAC outliers dropped; new tracks start on unclaimed\n"
+    "                   keypoints. mnn: each frame's keypoints matched to the previous frame's by\n"
+    "                   mutual nearest neighbours, as the published XFeat (positions are keypoints)\n"
     "  --reference-frame N   match every frame to frame N and report the homography to it; frames\n"
-    "                   before N are read, not tracked\n"
+    "                   before N are read, not tracked (matches: --tracker lk does not apply)\n"
     "  --star           with --reference-frame only: semi-dense XFeat* matches to frame N (match_star:\n"
     "                   scales 0.6 and 1.3, top-k 10000): x, y refined in each frame, prev_x, prev_y\n"
     "                   frame N's cell position, a confidence per match in the stream; frame N's dense\n"
@@ -48,8 +53,11 @@ constexpr char kHelp[] =
     "                   frame to frame. --top-k and --min-cossim do not apply\n"
     "  --max-frames N   stop after N frames\n"
     "  --top-k N        keypoints per frame (default and maximum: the build's capacity)\n"
-    "  --min-cossim C   minimum descriptor similarity of a match (default none; 0.82 in reference mode)\n"
-    "  --verify G       flag inliers by a RANSAC homography or fundamental matrix (default none)\n"
+    "  --min-cossim C   mnn: minimum descriptor similarity of a match (default none; 0.82 in reference\n"
+    "                   mode); lk: of a confirming keypoint to its track (default 0.7)\n"
+    "  --verify G       mnn: flag inliers by a RANSAC homography or fundamental matrix (default\n"
+    "                   none); lk: drop the outliers of this model from the tracks (default\n"
+    "                   fundamental)\n"
     "  --source-timeout S   seconds without a new frame after which the source counts as stalled:\n"
     "                   an error that ends the run (default 5; raw pipes, cameras)\n"
     "  --quiet          no progress lines on stderr, only the final summary\n"
@@ -65,6 +73,37 @@ constexpr char kHelp[] =
     "Frames of another size are resized to the graph's frame size; coordinates in the stream are\n"
     "in the source frame's pixels.\n";
 
+// --tracker: lk unless a reference-frame mode asks for matches.
+Status parse_tracker(const CommandLine& cl, bool* lk) {
+  const std::string tracker = cl.get("--tracker", cl.has("--reference-frame") ? "mnn" : "lk");
+  if (tracker != "lk" && tracker != "mnn") return Status::error("--tracker takes lk or mnn, got '%s'", tracker.c_str());
+  *lk = tracker == "lk";
+  if (*lk && cl.has("--reference-frame"))
+    return Status::error("--reference-frame matches frames to a reference: use it with --tracker mnn");
+  return Status::ok();
+}
+
+// --verify's model (`fallback` when absent): none, homography or fundamental (8-point).
+Status parse_verify(const CommandLine& cl, const char* fallback, GeometryModel* model) {
+  const std::string verify = cl.get("--verify", fallback);
+  if (verify == "none")
+    *model = GeometryModel::kNone;
+  else if (verify == "homography")
+    *model = GeometryModel::kHomography;
+  else if (verify == "fundamental")
+    *model = GeometryModel::kFundamental8Point;
+  else
+    return Status::error("--verify takes none, homography or fundamental, got '%s'", verify.c_str());
+  return Status::ok();
+}
+
+// What the command line sets of the lk tracker: the same --min-cossim and --verify, other defaults.
+Status parse_lk_options(const CommandLine& cl, LkTrackerOptions* lk) {
+  Status s = cl.get_float("--min-cossim", lk->min_cossim, -1.0f, 1.0f, &lk->min_cossim);
+  if (s) s = parse_verify(cl, "fundamental", &lk->verification);
+  return s;
+}
+
 Status parse_options(const CommandLine& cl, ExtractorOptions* ex, TrackerOptions* tr, int* reference_frame,
                      int* max_frames) {
   Status s = cl.get_int("--top-k", kDefaultTopK, 1, kDefaultTopK, &ex->top_k);
@@ -72,14 +111,10 @@ Status parse_options(const CommandLine& cl, ExtractorOptions* ex, TrackerOptions
   if (s) s = cl.get_int("--max-frames", 0, 1, 1 << 30, max_frames);
   if (s && *reference_frame >= 0) *tr = TrackerOptions::realtime_demo();
   if (s) s = cl.get_float("--min-cossim", tr->min_cossim, -1.0f, 1.0f, &tr->min_cossim);
-  const std::string verify = cl.get("--verify", "none");
-  if (verify == "homography")
-    tr->verification = GeometryModel::kHomography;
-  else if (verify == "fundamental")
-    tr->verification = GeometryModel::kFundamental8Point;
-  else if (verify != "none" && s)
-    s = Status::error("--verify takes none, homography or fundamental, got '%s'", verify.c_str());
-  if (s && *reference_frame >= 0 && verify != "none")
+  const GeometryModel before = tr->verification;
+  if (s) s = parse_verify(cl, "none", &tr->verification);
+  if (*reference_frame >= 0) tr->verification = before;  // the demo's homography, not a --verify
+  if (s && *reference_frame >= 0 && cl.get("--verify", "none") != "none")
     s = Status::error("--verify applies to frame-to-frame tracking; reference-frame mode always fits a homography");
   if (s && cl.has("--star") && *reference_frame < 0)
     s = Status::error("--star tracks to a reference frame only: add --reference-frame N (see --help)");
@@ -95,8 +130,9 @@ int track_command(int argc, char** argv) {
   Status s = cl.parse(argc, argv,
                       {{"--source", true}, {"--out", true}, {"--format", true}, {"--draw", true},
                        {"--reference-frame", true}, {"--star", false}, {"--max-frames", true}, {"--top-k", true},
-                       {"--min-cossim", true}, {"--verify", true}, {"--source-timeout", true}, {"--quiet", false},
-                       kMaxImagePixelsOption, {"--view", true}, {"--view-fps", true}, {"--loop", false}, {"--fps", true},
+                       {"--min-cossim", true}, {"--verify", true}, {"--tracker", true}, {"--source-timeout", true},
+                       {"--quiet", false}, kMaxImagePixelsOption, {"--view", true}, {"--view-fps", true},
+                       {"--loop", false}, {"--fps", true},
                        {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs((std::string(kHelp) + kMaxImagePixelsHelp).c_str(), stdout);
@@ -105,9 +141,13 @@ int track_command(int argc, char** argv) {
   ExtractorOptions ex_options;
   TrackerOptions tr_options;
   int reference_frame = -1, max_frames = 0;
+  LkTrackerOptions lk_options;
+  bool lk = false;
+  if (s) s = parse_tracker(cl, &lk);
   if (s) s = parse_options(cl, &ex_options, &tr_options, &reference_frame, &max_frames);
   capture::SourceOptions source_options;
   if (s) s = get_image_limits(cl, &source_options.image_limits);
+  if (s && lk) s = parse_lk_options(cl, &lk_options);
   stream::StreamFormat format = stream::StreamFormat::kJsonl;
   const std::string format_name = cl.get("--format", "jsonl");
   if (s && format_name == "bin")
@@ -140,6 +180,8 @@ int track_command(int argc, char** argv) {
   options.draw_dir = cl.get("--draw");
   options.extractor = ex_options;
   options.tracker = tr_options;
+  options.use_lk = lk;
+  options.lk_tracker = lk_options;
   options.reference_frame = reference_frame;
   options.star = cl.has("--star");
   options.max_frames = static_cast<uint64_t>(max_frames);

@@ -52,8 +52,10 @@ Status TrackSession::open(const TrackSessionOptions& options) {
   State& st = *state_;
   st.options = options;
   if (st.options.reference_frame >= 0) st.options.tracker.mode = TrackingMode::kReferenceFrame;
+  const bool lk = st.options.use_lk && !st.options.star && st.options.reference_frame < 0;
   st.pipeline = st.options.star ? make_star_track_pipeline()
-                               : make_sparse_track_pipeline(st.options.extractor, st.options.tracker);
+                : lk            ? make_lk_track_pipeline(st.options.extractor, st.options.lk_tracker)
+                                : make_sparse_track_pipeline(st.options.extractor, st.options.tracker);
   Status s = st.feed.open(st.options.source, st.pipeline->frame_width(), st.pipeline->frame_height(),
                          st.options.source_options, st.options.source_timeout_ms);
   if (s) s = st.feed.next(&st.frame);

@@ -7,7 +7,9 @@ add_library(xfeat_track STATIC
   homography_dlt.cc
   fundamental_solvers.cc
   geometric_verifier.cc
+  image_pyramid.cc
+  lk_tracker.cc
   tracker.cc)
 target_include_directories(xfeat_track PRIVATE ${PROJECT_SOURCE_DIR})
 # Eigen stays inside the build: no installed header uses it (tests of the verifier do).
-target_link_libraries(xfeat_track PUBLIC xfeat_match $<BUILD_INTERFACE:Eigen3::Eigen>)
+target_link_libraries(xfeat_track PUBLIC xfeat_match xfeat_kernels xfeat_image $<BUILD_INTERFACE:Eigen3::Eigen>)
