@@ -17,7 +17,7 @@ packages=(
   libonnx-dev libprotobuf-dev protobuf-compiler   # codegen: ONNX exports
   libpng-dev libjpeg62-turbo-dev    # PNG/JPEG reading (untrusted input), PNG writing, the live view's JPEG frames
   libeigen3-dev                     # geometry (matching and tracking)
-  chromium nodejs npm               # live view's browser test (make test-browser)
+  chromium                          # live view's browser test (make test-browser)
   libcamera-dev                     # libcamera frame source (Raspberry Pi camera modules)
   python3 python3-numpy             # test fixtures and the evaluation scripts
   python3-dev python3-pybind11      # the xfeat_edge Python module (python/)
@@ -43,6 +43,9 @@ for arg in "$@"; do
 done
 [ "$with_reference" = 1 ] && packages+=("${reference[@]}")
 [ "$with_cross" = 1 ] && packages+=("${cross_aarch64[@]}")
+# The browser test's driver (npm puppeteer-core) needs Node.js 18+ and npm: Debian's, unless the
+# machine already has them (e.g. NodeSource's nodejs, which bundles npm and conflicts with Debian's).
+command -v npm >/dev/null || packages+=(nodejs npm)
 
 sudo=""
 if [ "$(id -u)" != 0 ]; then
