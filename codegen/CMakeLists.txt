@@ -1,6 +1,8 @@
 # Host tool: weights in, fixed C++ graph out. Never part of the device build, except
-# xfeat_codegen_model (XFeat's layer table, dependency-free), which the kernel tests use everywhere.
-add_subdirectory(model)  # xfeat_codegen_model: layer table, TensorMap, BatchNorm folding
+# xfeat_codegen_model (XFeat's layer table) and xfeat_kernel_configs (the kernel configuration
+# table), both dependency-free, which the kernel tests use everywhere.
+add_subdirectory(model)    # xfeat_codegen_model: layer table, TensorMap, BatchNorm folding
+add_subdirectory(configs)  # xfeat_kernel_configs: which kernel runs each op, its layout, tile and split
 
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(io)   # xfeat_codegen_io: zip, restricted unpickler, checkpoint and ONNX readers
@@ -21,7 +23,7 @@ if(NOT CMAKE_CROSSCOMPILING)
     emit/output_files.cc
     load_weights.cc)
   target_include_directories(xfeat_codegen_lib PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(xfeat_codegen_lib PUBLIC xfeat_codegen_io xfeat_codegen_model)
+  target_link_libraries(xfeat_codegen_lib PUBLIC xfeat_codegen_io xfeat_codegen_model xfeat_kernel_configs)
 
   add_executable(xfeat-codegen main.cc)
   target_link_libraries(xfeat-codegen PRIVATE xfeat_codegen_lib)

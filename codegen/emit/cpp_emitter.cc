@@ -58,7 +58,7 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
   };
   const std::string clamp = op.relu ? "0.0f, kNoMax" : "-kNoMax, kNoMax";
   // The kernel for this op on the target ISA (kernel_selection.h); its weights were packed for it.
-  const std::string fn = "kernels::" + select_kernel(op.kind, weights.isa).function + "(";
+  const std::string fn = std::string("kernels::") + select_kernel(g, op, weights.isa).function + "(";
   switch (op.kind) {
     case OpKind::kU8ToF32:  // rows
       s << fn << count(out.h) << ", " << out.w << ", frame"
@@ -126,19 +126,11 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
 
 // The statement run() executes for one op: the call, or a parallel_for over its split.
 std::string emit_parallel_statement(const Graph& g, const Op& op, const PackedWeights& weights) {
-  const OpSplit split = choose_split(g, op);
+  const OpSplit split = choose_split(g, op, select_kernel(g, op, weights.isa));
   if (!split.split()) return emit_op(g, op, weights);
   return "pool.parallel_for(" + std::to_string(split.n) + ", " + std::to_string(split.grain) +
          ", [&](int b, int e) {  // " + split_dim_name(split.dim) + "\n    " + emit_op(g, op, weights, split) +
          "\n  });";
-}
-
-// "f32_conv3x3s1p1__generic" out of "kernels::f32_conv3x3s1p1__generic(...)".
-std::string kernel_name(const std::string& call) {
-  const size_t begin = call.find("kernels::");
-  const size_t end = call.find('(', begin);
-  if (begin == std::string::npos || end == std::string::npos) throw CodegenError("no kernel in: " + call);
-  return call.substr(begin + 9, end - begin - 9);
 }
 
 std::string c_string(const std::string& v) {
@@ -202,10 +194,11 @@ std::string emit_graph_cc(const PlannedGraph& planned, const PackedWeights& weig
     s << "  // " << i << ": " << op_label(g, op) << " " << kind << " -> " << dims(out) << " @" << out.offset << "\n";
     s << "  " << emit_parallel_statement(g, op, weights) << "\n";
     s << "  if (hooks) hooks->after_op(hooks->user, " << i << ");\n";
-    const OpSplit split = choose_split(g, op);
+    const KernelConfig& kernel = select_kernel(g, op, weights.isa);
+    const OpSplit split = choose_split(g, op, kernel);
     const int units = split.split() ? (split.n + split.grain - 1) / split.grain : 1;
     table << "    {" << c_string(op_label(g, op)) << ", " << c_string(kind) << ", "
-          << c_string(kernel_name(emit_op(g, op, weights))) << ", " << out.c << ", " << out.h << ", " << out.w << ", "
+          << c_string(kernel.function) << ", " << out.c << ", " << out.h << ", " << out.w << ", "
           << op.macs << ", " << c_string(split_dim_name(split.dim)) << ", " << units << "},\n";
   }
   s << "}\n\n"

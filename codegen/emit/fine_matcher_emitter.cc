@@ -14,7 +14,7 @@ std::string emit_fine_matcher_cc(const FoldedModel& model, const PackedWeights& 
   if (layers.size() > static_cast<size_t>(FineMatcherDesc::kMaxLayers))
     throw CodegenError("fine_matcher has more layers than FineMatcherDesc holds");
   // The linear kernel on the weights' ISA; pack_fine_matcher packed the weights for it.
-  const KernelChoice kernel = select_kernel(OpKind::kLinear, weights.isa);
+  const KernelConfig& kernel = select_kernel(OpKind::kLinear, weights.isa);
   const std::string layout = weight_layout_cpp(kernel.layout);
   std::ostringstream s;
   s << "// XFeat* fine_matcher MLP (match refinement), BatchNorm1d folded, on " << kernel.function << " (weights "

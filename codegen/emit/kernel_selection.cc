@@ -20,32 +20,17 @@ Isa parse_isa(const std::string& name) {
   throw CodegenError("unknown ISA '" + name + "' (expected generic, neon or avx512)");
 }
 
-KernelChoice select_kernel(OpKind kind, Isa isa) {
-  using kernels::WeightLayout;
-  if (isa == Isa::kNeon) {
-    switch (kind) {
-      case OpKind::kConv3x3s1: return {"f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8};
-      case OpKind::kConv3x3s2: return {"f32_conv3x3s2p1__neon_8x12", WeightLayout::kOutputBlocked8};
-      case OpKind::kConv1x1: return {"f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8};
-      case OpKind::kSoftmaxHeatmap8: return {"f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw};
-      case OpKind::kResizeBilinear: return {"f32_resize_bilinear__neon_x4", WeightLayout::kOihw};
-      case OpKind::kResizeBilinearScaled: return {"f32_resize_bilinear_scaled__neon_x4", WeightLayout::kOihw};
-      case OpKind::kLinear: return {"f32_linear__neon_8x8", WeightLayout::kOutputBlocked8};
-      default: break;  // no NEON variant: the generic kernel runs
-    }
+const KernelConfig& select_kernel(const Graph& g, const Op& op, Isa isa) {
+  LayerChannels layer;
+  if (!op.layer.empty()) {  // a weighted layer: its channels decide, as for the weight packer
+    layer.in_c = op.inputs[0] == kFrameInput ? 1 : g.buffers[op.inputs[0]].c;
+    layer.out_c = g.buffers[op.output].c;
   }
-  if (isa == Isa::kAvx512) {
-    switch (kind) {
-      case OpKind::kConv3x3s1: return {"f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8};
-      case OpKind::kConv3x3s2: return {"f32_conv3x3s2p1__avx512f_8x32", WeightLayout::kOutputBlocked8};
-      case OpKind::kConv1x1: return {"f32_conv1x1__avx512f_8x32", WeightLayout::kOutputBlocked8};
-      default: break;  // no AVX-512 variant: the generic kernel runs
-    }
-  }
-  if (kind == OpKind::kLinear) return {"f32_linear__generic", WeightLayout::kTransposed};
-  // Generic kernels are named after the op: f32_<op>__generic (u8_to_f32 converts from uint8).
-  const std::string op = op_name(kind);
-  return {(kind == OpKind::kU8ToF32 ? "" : "f32_") + op + "__generic", WeightLayout::kOihw};
+  return kernel_config(op.kind, isa, layer);
+}
+
+const KernelConfig& select_kernel(OpKind kind, Isa isa, const LayerChannels& layer) {
+  return kernel_config(kind, isa, layer);
 }
 
 OpKind conv_op_kind(const LayerSpec& layer) {
@@ -65,9 +50,14 @@ std::string weight_layout_cpp(kernels::WeightLayout layout) {
 }
 
 std::string kernel_includes(Isa isa) {
-  std::string s = "#include \"runtime/kernels/generic/kernels.h\"\n";
-  if (isa == Isa::kNeon) s += "#include \"runtime/kernels/arm/kernels_neon.h\"\n";
-  if (isa == Isa::kAvx512) s += "#include \"runtime/kernels/x86/kernels_avx512.h\"\n";
+  std::string s;
+  auto include = [&](const std::string& header) {
+    const std::string line = "#include \"" + header + "\"\n";
+    if (s.find(line) == std::string::npos) s += line;
+  };
+  include("runtime/kernels/generic/kernels.h");
+  for (size_t i = 0; i < kKernelConfigCount; ++i)
+    if (kKernelConfigs[i].isa == isa) include(kKernelConfigs[i].header);
   return s;
 }
 

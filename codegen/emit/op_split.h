@@ -1,10 +1,12 @@
 // How the generated code shares one op among the threads of the runtime's ThreadPool: which
-// dimension is cut into contiguous ranges, and at what granularity. The emitter turns a split op
+// dimension is cut into contiguous ranges, and at what granularity, by the split rule and grain of
+// the op's kernel configuration (codegen/configs/kernel_config.h). The emitter turns a split op
 // into `pool.parallel_for(n, grain, [&](int b, int e) { kernel(range [b, e)); })`, a sub-call of
 // the same kernel with offset pointers, so every element is computed by the same code whatever
 // the thread count: results are bit-identical at 1, 2, 3 or 4 threads.
 #pragma once
 
+#include "codegen/configs/kernel_config.h"
 #include "codegen/graph/graph.h"
 
 namespace xfeat::codegen {
@@ -24,17 +26,8 @@ struct OpSplit {
   bool split() const { return dim != SplitDim::kNone; }
 };
 
-// Output channels per range of a convolution: a multiple of every conv kernel's output-channel
-// block (generic: 4, runtime/kernels/generic/f32_conv*.cc; NEON: the 8 of
-// WeightLayout::kOutputBlocked8, runtime/kernels/weight_layout.h). A range then starts on a block
-// boundary, so its weights and bias are the packed arrays offset by begin * (in_c * taps) and
-// begin, in either layout, and each channel's tile is the one a single call would use.
-constexpr int kConvChannelGrain = 8;
-// Elements per range of elementwise ops: 16 floats, a 64-byte cache line (no two threads write
-// one line) and a multiple of every vector width, so no range but the last has a tail.
-constexpr int kElementGrain = 16;
-
-OpSplit choose_split(const Graph& g, const Op& op);
+// The split of `op` run by `kernel` (its row of the table: select_kernel).
+OpSplit choose_split(const Graph& g, const Op& op, const KernelConfig& kernel);
 const char* split_dim_name(SplitDim dim);  // "out_channels", "channels", "rows", "elements", "none"
 
 }  // namespace xfeat::codegen

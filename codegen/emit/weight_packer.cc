@@ -22,7 +22,7 @@ PackedWeights pack_backbone(const FoldedModel& model, Isa isa) {
   packed.isa = isa;
   for (const FoldedLayer& layer : model.backbone) {
     // The layout of the kernel this layer's op runs on `isa`.
-    const kernels::WeightLayout layout = select_kernel(conv_op_kind(layer.spec), isa).layout;
+    const kernels::WeightLayout layout = select_kernel(conv_op_kind(layer.spec), isa, {layer.spec.in_c, layer.spec.out_c}).layout;
     const int taps = layer.spec.kernel * layer.spec.kernel;
     std::vector<float> weight(kernels::packed_weight_floats(layout, layer.spec.out_c, layer.spec.in_c, taps));
     std::vector<float> bias(kernels::packed_bias_floats(layout, layer.spec.out_c));

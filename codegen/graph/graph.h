@@ -26,7 +26,7 @@ enum class OpKind {
   kLinear,  // fully connected over a batch of rows: XFeat*'s fine_matcher MLP, not in these graphs
 };
 
-const char* op_name(OpKind kind);
+const char* op_name(OpKind kind);  // from the kernel configuration table (codegen/configs/kernel_config.cc)
 
 struct Buffer {
   std::string name;

@@ -51,24 +51,4 @@ size_t peak_live_bytes(const Graph& graph) {
   return peak;
 }
 
-const char* op_name(OpKind kind) {
-  switch (kind) {
-    case OpKind::kU8ToF32: return "u8_to_f32";
-    case OpKind::kResizeBilinear: return "resize_bilinear";
-    case OpKind::kResizeBilinearScaled: return "resize_bilinear_scaled";
-    case OpKind::kInstanceNorm: return "instance_norm";
-    case OpKind::kConv3x3s1: return "conv3x3s1p1";
-    case OpKind::kConv3x3s2: return "conv3x3s2p1";
-    case OpKind::kConv1x1: return "conv1x1";
-    case OpKind::kAvgPool4: return "avgpool4x4s4";
-    case OpKind::kAdd: return "add";
-    case OpKind::kSigmoid: return "sigmoid";
-    case OpKind::kSpaceToDepth8: return "space_to_depth8";
-    case OpKind::kSoftmaxHeatmap8: return "softmax_heatmap8";
-    case OpKind::kL2NormChannels: return "l2norm_channels";
-    case OpKind::kLinear: return "linear";
-  }
-  return "?";
-}
-
 }  // namespace xfeat::codegen

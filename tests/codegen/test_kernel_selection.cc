@@ -1,13 +1,16 @@
-// Kernel selection (codegen/emit/kernel_selection.h) and the packing that follows it: every op on
-// both ISAs (NEON variants where they exist, the generic kernel otherwise), the weight layout of
+// Kernel selection (the kernel configuration table, codegen/configs/kernel_config.h, through
+// codegen/emit/kernel_selection.h) and the packing that follows it: the table's own invariants, every op on
+// every ISA (NEON variants where they exist, the generic kernel otherwise), the weight layout of
 // every backbone and fine_matcher layer, the packed values against weight_layout.h's formula, and
 // the generated graph and fine_matcher naming the selected kernels and including the NEON header
 // only for neon.
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <string>
 
 #include "codegen/codegen_error.h"
+#include "codegen/configs/kernel_config.h"
 #include "codegen/emit/cpp_emitter.h"
 #include "codegen/emit/fine_matcher_emitter.h"
 #include "codegen/emit/kernel_selection.h"
@@ -31,9 +34,37 @@ std::string generic_name(OpKind kind) {
   return (kind == OpKind::kU8ToF32 ? "" : "f32_") + std::string(op_name(kind)) + "__generic";
 }
 
+// Every op has a name and a generic row; every row's split grain keeps ranges on the weight
+// layout's blocks, and its header is the one of its ISA.
+TEST(KernelConfigTable, EveryOpHasANameAndAGenericRow) {
+  ASSERT_EQ(kOpConfigCount, std::size(kAllKinds));
+  for (OpKind kind : kAllKinds) {
+    EXPECT_STRNE(op_name(kind), "?");
+    bool generic = false;
+    for (size_t i = 0; i < kKernelConfigCount; ++i)
+      generic |= kKernelConfigs[i].op == kind && kKernelConfigs[i].isa == Isa::kGeneric && !kKernelConfigs[i].serves;
+    EXPECT_TRUE(generic) << op_name(kind) << " has no generic row serving every layer";
+  }
+}
+
+TEST(KernelConfigTable, RowsAreConsistent) {
+  for (size_t i = 0; i < kKernelConfigCount; ++i) {
+    const KernelConfig& c = kKernelConfigs[i];
+    SCOPED_TRACE(c.function);
+    EXPECT_GT(c.grain, 0);
+    if (c.split == SplitRule::kOutChannels) {
+      EXPECT_EQ(c.grain % kernels::weight_layout_block(c.layout), 0);
+    }
+    const std::string fn = c.function, suffix = std::string("__") + (c.isa == Isa::kAvx512 ? "avx512f" : isa_name(c.isa));
+    EXPECT_NE(fn.find(suffix), std::string::npos) << "the name carries the ISA";
+    EXPECT_NE(fn.find(op_name(c.op)), std::string::npos) << "the name carries the op";
+    EXPECT_NE(kernel_includes(c.isa).find(c.header), std::string::npos);
+  }
+}
+
 TEST(KernelSelection, GenericIsaRunsTheSpecificationKernels) {
   for (OpKind kind : kAllKinds) {
-    const KernelChoice c = select_kernel(kind, Isa::kGeneric);
+    const KernelConfig& c = select_kernel(kind, Isa::kGeneric);
     EXPECT_EQ(c.function, generic_name(kind)) << op_name(kind);
     // f32_linear__generic reads the Linear weight transposed; every other kernel reads OIHW.
     EXPECT_EQ(c.layout, kind == OpKind::kLinear ? WeightLayout::kTransposed : WeightLayout::kOihw) << op_name(kind);
