@@ -97,6 +97,7 @@ int run(int argc, char** argv) {
   for (const auto& [w, h] : sizes) {
     PlannedGraph p;
     p.graph = build_xfeat_graph(w, h);
+    add_kernel_scratch(&p.graph, isa);
     p.arena_bytes = plan_graph_arena(&p.graph, kArenaAlignment);
     graphs.push_back(std::move(p));
   }
@@ -107,6 +108,7 @@ int run(int argc, char** argv) {
     for (double scale : kStarScales) {
       PlannedGraph p;
       p.graph = build_xfeat_dense_graph(w, h, scale);
+      add_kernel_scratch(&p.graph, isa);
       p.arena_bytes = plan_graph_arena(&p.graph, kArenaAlignment);
       dense_graphs.push_back(std::move(p));
     }

@@ -3,6 +3,8 @@
 #include <cassert>
 #include <iterator>
 
+#include "runtime/kernels/winograd_f4x4_3x3.h"
+
 namespace xfeat::codegen {
 namespace {
 
@@ -24,6 +26,15 @@ static_assert(kConvChannelGrain % kernels::weight_layout_block(WeightLayout::kOu
 // Elements per range of elementwise ops: 16 floats, a 64-byte cache line (no two threads write
 // one line) and a multiple of every vector width, so no range but the last has a tail.
 constexpr int kElementGrain = 16;
+
+// Winograd F(4x4, 3x3) serves the layers with at least this many input and output channels: there
+// its transforms are a small part of the work (XFeat: block2 to block_fusion, 24 to 128 channels),
+// and below it (block1's 1 to 8 channels, full resolution) the direct kernel's panels win.
+constexpr int kWinogradMinChannels = 16;
+bool winograd_serves(const LayerChannels& layer) {
+  return layer.in_c >= kWinogradMinChannels && layer.out_c >= kWinogradMinChannels;
+}
+size_t winograd_scratch(const LayerChannels& layer) { return kernels::winograd::scratch_floats(layer.in_c); }
 
 }  // namespace
 
@@ -52,36 +63,37 @@ const size_t kOpConfigCount = std::size(kOpConfigs);
 // no sub-range: kNone. The linear is in no graph (the fine_matcher splits its rows itself).
 const KernelConfig kKernelConfigs[] = {
     // op                           isa           function                                layout                          mr  nr  split                        grain              header
-    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr},
-    {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr},
-    {OpKind::kConv3x3s1, Isa::kGeneric, "f32_conv3x3s1p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr},
+    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1_wino4x4__neon_8x12", WeightLayout::kWinograd4x4Blocked8, 8, 12, SplitRule::kOutChannelsPerScratchSlot, kConvChannelGrain, kNeonHeader, winograd_serves, winograd_scratch},
+    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
+    {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
+    {OpKind::kConv3x3s1, Isa::kGeneric, "f32_conv3x3s1p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kConv3x3s2, Isa::kNeon, "f32_conv3x3s2p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr},
-    {OpKind::kConv3x3s2, Isa::kAvx512, "f32_conv3x3s2p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr},
-    {OpKind::kConv3x3s2, Isa::kGeneric, "f32_conv3x3s2p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr},
+    {OpKind::kConv3x3s2, Isa::kNeon, "f32_conv3x3s2p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
+    {OpKind::kConv3x3s2, Isa::kAvx512, "f32_conv3x3s2p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
+    {OpKind::kConv3x3s2, Isa::kGeneric, "f32_conv3x3s2p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kConv1x1, Isa::kNeon, "f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr},
-    {OpKind::kConv1x1, Isa::kAvx512, "f32_conv1x1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr},
-    {OpKind::kConv1x1, Isa::kGeneric, "f32_conv1x1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr},
+    {OpKind::kConv1x1, Isa::kNeon, "f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
+    {OpKind::kConv1x1, Isa::kAvx512, "f32_conv1x1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
+    {OpKind::kConv1x1, Isa::kGeneric, "f32_conv1x1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kLinear, Isa::kNeon, "f32_linear__neon_8x8", WeightLayout::kOutputBlocked8, 8, 8, SplitRule::kNone, 1, kNeonHeader, nullptr},
-    {OpKind::kLinear, Isa::kGeneric, "f32_linear__generic", WeightLayout::kTransposed, 1, 1, SplitRule::kNone, 1, kGenericHeader, nullptr},
+    {OpKind::kLinear, Isa::kNeon, "f32_linear__neon_8x8", WeightLayout::kOutputBlocked8, 8, 8, SplitRule::kNone, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kLinear, Isa::kGeneric, "f32_linear__generic", WeightLayout::kTransposed, 1, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kSoftmaxHeatmap8, Isa::kNeon, "f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw, 0, 4, SplitRule::kNone, 1, kNeonHeader, nullptr},
-    {OpKind::kSoftmaxHeatmap8, Isa::kGeneric, "f32_softmax_heatmap8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr},
+    {OpKind::kSoftmaxHeatmap8, Isa::kNeon, "f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw, 0, 4, SplitRule::kNone, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kSoftmaxHeatmap8, Isa::kGeneric, "f32_softmax_heatmap8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kResizeBilinear, Isa::kNeon, "f32_resize_bilinear__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kChannels, 1, kNeonHeader, nullptr},
-    {OpKind::kResizeBilinear, Isa::kGeneric, "f32_resize_bilinear__generic", WeightLayout::kOihw, 0, 1, SplitRule::kChannels, 1, kGenericHeader, nullptr},
-    {OpKind::kResizeBilinearScaled, Isa::kNeon, "f32_resize_bilinear_scaled__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kNone, 1, kNeonHeader, nullptr},
-    {OpKind::kResizeBilinearScaled, Isa::kGeneric, "f32_resize_bilinear_scaled__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr},
+    {OpKind::kResizeBilinear, Isa::kNeon, "f32_resize_bilinear__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kChannels, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kResizeBilinear, Isa::kGeneric, "f32_resize_bilinear__generic", WeightLayout::kOihw, 0, 1, SplitRule::kChannels, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kResizeBilinearScaled, Isa::kNeon, "f32_resize_bilinear_scaled__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kNone, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kResizeBilinearScaled, Isa::kGeneric, "f32_resize_bilinear_scaled__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kU8ToF32, Isa::kGeneric, "u8_to_f32__generic", WeightLayout::kOihw, 0, 1, SplitRule::kRows, 1, kGenericHeader, nullptr},
-    {OpKind::kInstanceNorm, Isa::kGeneric, "f32_instance_norm__generic", WeightLayout::kOihw, 0, 1, SplitRule::kChannels, 1, kGenericHeader, nullptr},
-    {OpKind::kAvgPool4, Isa::kGeneric, "f32_avgpool4x4s4__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr},
-    {OpKind::kAdd, Isa::kGeneric, "f32_add__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr},
-    {OpKind::kSigmoid, Isa::kGeneric, "f32_sigmoid__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr},
-    {OpKind::kSpaceToDepth8, Isa::kGeneric, "f32_space_to_depth8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr},
-    {OpKind::kL2NormChannels, Isa::kGeneric, "f32_l2norm_channels__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr},
+    {OpKind::kU8ToF32, Isa::kGeneric, "u8_to_f32__generic", WeightLayout::kOihw, 0, 1, SplitRule::kRows, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kInstanceNorm, Isa::kGeneric, "f32_instance_norm__generic", WeightLayout::kOihw, 0, 1, SplitRule::kChannels, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kAvgPool4, Isa::kGeneric, "f32_avgpool4x4s4__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kAdd, Isa::kGeneric, "f32_add__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
+    {OpKind::kSigmoid, Isa::kGeneric, "f32_sigmoid__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
+    {OpKind::kSpaceToDepth8, Isa::kGeneric, "f32_space_to_depth8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kL2NormChannels, Isa::kGeneric, "f32_l2norm_channels__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 };
 const size_t kKernelConfigCount = std::size(kKernelConfigs);
 

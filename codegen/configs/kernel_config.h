@@ -40,7 +40,14 @@ enum class SplitRule {
   kRows,                 // output rows of a single plane
   kElements,             // the flat tensor, for elementwise ops
   kPlaneRowsOrChannels,  // pooling: output rows of a single plane, channels of several
+  // Output channels in at most kScratchSlots ranges (grain rounded up to make it so): kernels with
+  // arena scratch, one slot per range (range b's slot is b / grain, whatever the thread count).
+  kOutChannelsPerScratchSlot,
 };
+
+// Scratch slots of a kOutChannelsPerScratchSlot op: the most threads that run it at once (four
+// Cortex-A53 cores); a larger pool leaves its other threads idle at that op.
+constexpr int kScratchSlots = 4;
 
 // What a row may depend on: the layer's channel counts (0 for weightless ops).
 struct LayerChannels {
@@ -58,6 +65,8 @@ struct KernelConfig {
   const char* header;            // the declaring header, #included by the generated graph
   // Which layers the row serves (nullptr: all); rows failing it fall through to the next row.
   bool (*serves)(const LayerChannels& layer);
+  // Floats of arena scratch one call needs (nullptr: none); the kernel takes it as its last argument.
+  size_t (*scratch_floats)(const LayerChannels& layer);
 };
 
 // Per op: its name in reports, kernel names and plan.json ("conv3x3s1p1").

@@ -58,7 +58,16 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
   };
   const std::string clamp = op.relu ? "0.0f, kNoMax" : "-kNoMax, kNoMax";
   // The kernel for this op on the target ISA (kernel_selection.h); its weights were packed for it.
-  const std::string fn = std::string("kernels::") + select_kernel(g, op, weights.isa).function + "(";
+  const KernelConfig& kernel = select_kernel(g, op, weights.isa);
+  const std::string fn = std::string("kernels::") + kernel.function + "(";
+  // Its arena scratch (add_kernel_scratch), the range's slot when split: ranges start at multiples of the grain.
+  std::string scratch;
+  if (kernel.scratch_floats) {
+    if (op.scratch < 0) throw CodegenError("kernel scratch not planned (add_kernel_scratch): " + op_label(g, op));
+    const Buffer& sb = g.buffers[op.scratch];
+    scratch = ", " + buf_expr(g, op.scratch) +
+              (split.split() ? " + (b / " + std::to_string(split.grain) + ") * " + std::to_string(sb.w) : "");
+  }
   switch (op.kind) {
     case OpKind::kU8ToF32:  // rows
       s << fn << count(out.h) << ", " << out.w << ", frame"
@@ -83,8 +92,8 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
     case OpKind::kConv3x3s2:  // output channels
       s << fn << in->c
         << ", " << in->h << ", " << in->w << ", " << i0 << ", " << count(out.c) << ", " << wptr(false)
-        << off(in->c * 9) << ", " << wptr(true) << off(1) << ", " << o << off(out.h * out.w) << ", " << clamp
-        << ");";
+        << off(in->c * kernels::packed_taps(kernel.layout, 9)) << ", " << wptr(true) << off(1) << ", " << o
+        << off(out.h * out.w) << ", " << clamp << scratch << ");";
       break;
     case OpKind::kConv1x1:  // output channels
       s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << count(out.c)

@@ -1,6 +1,7 @@
 #include "codegen/emit/kernel_selection.h"
 
 #include "codegen/codegen_error.h"
+#include "codegen/emit/op_split.h"
 
 namespace xfeat::codegen {
 
@@ -33,6 +34,25 @@ const KernelConfig& select_kernel(OpKind kind, Isa isa, const LayerChannels& lay
   return kernel_config(kind, isa, layer);
 }
 
+void add_kernel_scratch(Graph* g, Isa isa) {
+  for (size_t i = 0; i < g->ops.size(); ++i) {
+    Op& op = g->ops[i];
+    const KernelConfig& kernel = select_kernel(*g, op, isa);
+    if (!kernel.scratch_floats) continue;
+    const LayerChannels layer{g->buffers[op.inputs[0]].c, g->buffers[op.output].c};
+    const OpSplit split = choose_split(*g, op, kernel);
+    const int slots = split.split() ? (split.n + split.grain - 1) / split.grain : 1;
+    Buffer b;
+    b.name = (op.layer.empty() ? g->buffers[op.output].name : op.layer) + ".scratch";
+    b.c = slots;
+    b.h = 1;
+    b.w = static_cast<int>(kernel.scratch_floats(layer));
+    b.first_op = b.last_op = static_cast<int>(i);
+    op.scratch = static_cast<int>(g->buffers.size());
+    g->buffers.push_back(b);
+  }
+}
+
 OpKind conv_op_kind(const LayerSpec& layer) {
   if (layer.kernel == 1 && layer.stride == 1) return OpKind::kConv1x1;
   if (layer.kernel == 3 && layer.stride == 1) return OpKind::kConv3x3s1;
@@ -45,6 +65,7 @@ std::string weight_layout_cpp(kernels::WeightLayout layout) {
     case kernels::WeightLayout::kOihw: return "kernels::WeightLayout::kOihw";
     case kernels::WeightLayout::kOutputBlocked8: return "kernels::WeightLayout::kOutputBlocked8";
     case kernels::WeightLayout::kTransposed: return "kernels::WeightLayout::kTransposed";
+    case kernels::WeightLayout::kWinograd4x4Blocked8: return "kernels::WeightLayout::kWinograd4x4Blocked8";
   }
   throw CodegenError("unknown weight layout");
 }

@@ -22,6 +22,11 @@ Isa parse_isa(const std::string& name);
 const KernelConfig& select_kernel(const Graph& g, const Op& op, Isa isa);
 const KernelConfig& select_kernel(OpKind kind, Isa isa, const LayerChannels& layer = {});
 
+// Adds, for every op whose kernel on `isa` needs scratch (KernelConfig::scratch_floats), one buffer
+// live during that op only, one slot per range of its split, and sets Op::scratch: call before
+// planning the arena, with the ISA the graph is emitted for.
+void add_kernel_scratch(Graph* g, Isa isa);
+
 // The op a backbone conv layer becomes (kConv1x1, kConv3x3s1 or kConv3x3s2), as the graph
 // builders map it; throws CodegenError for non-conv layers.
 OpKind conv_op_kind(const LayerSpec& layer);

@@ -21,6 +21,10 @@ OpSplit choose_split(const Graph& g, const Op& op, const KernelConfig& kernel) {
       // One plane (the frame's skip branch): by output rows, each reading its own input rows.
       if (in && in->c == 1) return {SplitDim::kRows, out.h, kernel.grain};
       return {SplitDim::kChannels, out.c, kernel.grain};
+    case SplitRule::kOutChannelsPerScratchSlot: {
+      const int per_slot = (out.c + kScratchSlots - 1) / kScratchSlots;
+      return {SplitDim::kOutChannels, out.c, (per_slot + kernel.grain - 1) / kernel.grain * kernel.grain};
+    }
   }
   return {};
 }

@@ -60,7 +60,11 @@ std::string plan_report_json(const PlannedGraph& planned, size_t weight_bytes, c
         s << shape(g.buffers[in]);
     }
     s << "], \"output\": " << shape(out) << ", \"macs\": " << op.macs << ", \"offset\": " << out.offset
-      << ", \"bytes\": " << out.bytes() << ", \"live\": [" << out.first_op << ", " << out.last_op << "]}"
+      << ", \"bytes\": " << out.bytes() << ", \"live\": [" << out.first_op << ", " << out.last_op << "]";
+    if (op.scratch >= 0)  // the kernel's arena scratch (KernelConfig::scratch_floats), live during this op
+      s << ", \"scratch\": {\"offset\": " << g.buffers[op.scratch].offset << ", \"bytes\": " << g.buffers[op.scratch].bytes()
+        << ", \"slots\": " << g.buffers[op.scratch].c << "}";
+    s << "}"
       << (i + 1 < g.ops.size() ? "," : "") << "\n";
   }
   s << "  ]\n}\n";

@@ -48,6 +48,7 @@ struct Op {
   bool relu = false;
   int64_t macs = 0;
   double scale_factor = 0.0;  // kResizeBilinearScaled: the source reads at ratio float(1 / scale_factor)
+  int scratch = -1;           // buffer of its kernel's arena scratch (add_kernel_scratch), or -1
 };
 
 struct Graph {

@@ -5,6 +5,7 @@ add_library(xfeat_kernels STATIC
   generic/f32_avgpool4x4s4.cc
   generic/f32_conv1x1.cc
   generic/f32_conv3x3s1p1.cc
+  generic/f32_conv3x3s1p1_wino4x4.cc
   generic/f32_conv3x3s2p1.cc
   generic/f32_instance_norm.cc
   generic/f32_l2norm_channels.cc
@@ -25,6 +26,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   set(_xfeat_neon_kernels
     arm/f32_conv1x1__neon_8x12.cc
     arm/f32_conv3x3s1p1__neon_8x12.cc
+    arm/f32_conv3x3s1p1_wino4x4__neon_8x12.cc
     arm/f32_conv3x3s2p1__neon_8x12.cc
     arm/f32_linear__neon_8x8.cc
     arm/f32_resize_bilinear__neon_x4.cc

@@ -21,16 +21,29 @@
 #include <cassert>
 #include <cstddef>
 
+#include "runtime/kernels/winograd_f4x4_3x3.h"
+
 namespace xfeat::kernels {
 
 enum class WeightLayout {
   kOihw,            // as folded: OIHW weights, bias [out_c]
   kOutputBlocked8,  // output channels in blocks of 8 (the 8-row / 8-column NEON tiles), zero padded
   kTransposed,      // Linear only: [in][out], the [out][in] weight transposed; bias [out]
+  // 3x3 only: each kernel Winograd-transformed to 36 positions (winograd_f4x4_3x3.h), output
+  // channels blocked by 8, positions outside input channels: [ob][36][in_c][8]; bias as kOutputBlocked8.
+  kWinograd4x4Blocked8,
 };
 
 // Output channels per block of a layout (1 for OIHW: nothing is padded).
-constexpr int weight_layout_block(WeightLayout layout) { return layout == WeightLayout::kOutputBlocked8 ? 8 : 1; }
+constexpr int weight_layout_block(WeightLayout layout) {
+  return layout == WeightLayout::kOutputBlocked8 || layout == WeightLayout::kWinograd4x4Blocked8 ? 8 : 1;
+}
+
+// Packed values per (output, input channel) of a kernel with `taps` taps: 36 Winograd positions
+// for a 3x3 in kWinograd4x4Blocked8, the taps otherwise.
+constexpr int packed_taps(WeightLayout layout, int taps) {
+  return layout == WeightLayout::kWinograd4x4Blocked8 ? winograd::kPositions : taps;
+}
 
 // out_c rounded up to the layout's block: the length of the packed bias.
 constexpr size_t packed_bias_floats(WeightLayout layout, int out_c) {
@@ -39,7 +52,7 @@ constexpr size_t packed_bias_floats(WeightLayout layout, int out_c) {
 }
 
 constexpr size_t packed_weight_floats(WeightLayout layout, int out_c, int in_c, int taps) {
-  return packed_bias_floats(layout, out_c) * static_cast<size_t>(in_c) * static_cast<size_t>(taps);
+  return packed_bias_floats(layout, out_c) * static_cast<size_t>(in_c) * static_cast<size_t>(packed_taps(layout, taps));
 }
 
 // Packs OIHW `weights` ([out_c][in_c][taps]) and `bias` ([out_c]) into `packed_weights`
@@ -51,6 +64,19 @@ inline void pack_conv_weights(WeightLayout layout, int out_c, int in_c, int taps
   const int block = weight_layout_block(layout);
   const int padded_c = static_cast<int>(packed_bias_floats(layout, out_c));
   for (int oc = 0; oc < padded_c; ++oc) packed_bias[oc] = oc < out_c ? bias[oc] : 0.0f;
+  if (layout == WeightLayout::kWinograd4x4Blocked8) {
+    assert(taps == 9);
+    constexpr int kP = winograd::kPositions;
+    for (int oc = 0; oc < padded_c; ++oc) {
+      for (int ic = 0; ic < in_c; ++ic) {
+        float u[kP] = {};
+        if (oc < out_c) winograd::transform_kernel(weights + (static_cast<size_t>(oc) * in_c + ic) * 9, u);
+        for (int p = 0; p < kP; ++p)
+          packed_weights[((static_cast<size_t>(oc / block) * kP + p) * in_c + ic) * block + oc % block] = u[p];
+      }
+    }
+    return;
+  }
   for (int ob = 0; ob < padded_c / block; ++ob) {
     for (int ic = 0; ic < in_c; ++ic) {
       for (int t = 0; t < taps; ++t) {

@@ -8,16 +8,19 @@
 
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "codegen/codegen_error.h"
 #include "codegen/configs/kernel_config.h"
 #include "codegen/emit/cpp_emitter.h"
 #include "codegen/emit/fine_matcher_emitter.h"
 #include "codegen/emit/kernel_selection.h"
+#include "codegen/emit/op_split.h"
 #include "codegen/emit/weight_packer.h"
 #include "codegen/graph/graph.h"
 #include "codegen/model/folded_model.h"
 #include "codegen/planner/plan_graph.h"
+#include "runtime/kernels/winograd_f4x4_3x3.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -72,13 +75,13 @@ TEST(KernelSelection, GenericIsaRunsTheSpecificationKernels) {
 }
 
 TEST(KernelSelection, NeonVariantsOrTheGenericFallback) {
-  EXPECT_EQ(select_kernel(OpKind::kConv3x3s1, Isa::kNeon).function, "f32_conv3x3s1p1__neon_8x12");
-  EXPECT_EQ(select_kernel(OpKind::kConv3x3s2, Isa::kNeon).function, "f32_conv3x3s2p1__neon_8x12");
-  EXPECT_EQ(select_kernel(OpKind::kConv1x1, Isa::kNeon).function, "f32_conv1x1__neon_8x12");
-  EXPECT_EQ(select_kernel(OpKind::kSoftmaxHeatmap8, Isa::kNeon).function, "f32_softmax_heatmap8__neon_rr2_p5_x4");
-  EXPECT_EQ(select_kernel(OpKind::kResizeBilinear, Isa::kNeon).function, "f32_resize_bilinear__neon_x4");
-  EXPECT_EQ(select_kernel(OpKind::kResizeBilinearScaled, Isa::kNeon).function, "f32_resize_bilinear_scaled__neon_x4");
-  EXPECT_EQ(select_kernel(OpKind::kLinear, Isa::kNeon).function, "f32_linear__neon_8x8");
+  EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kNeon).function, "f32_conv3x3s1p1__neon_8x12");
+  EXPECT_STREQ(select_kernel(OpKind::kConv3x3s2, Isa::kNeon).function, "f32_conv3x3s2p1__neon_8x12");
+  EXPECT_STREQ(select_kernel(OpKind::kConv1x1, Isa::kNeon).function, "f32_conv1x1__neon_8x12");
+  EXPECT_STREQ(select_kernel(OpKind::kSoftmaxHeatmap8, Isa::kNeon).function, "f32_softmax_heatmap8__neon_rr2_p5_x4");
+  EXPECT_STREQ(select_kernel(OpKind::kResizeBilinear, Isa::kNeon).function, "f32_resize_bilinear__neon_x4");
+  EXPECT_STREQ(select_kernel(OpKind::kResizeBilinearScaled, Isa::kNeon).function, "f32_resize_bilinear_scaled__neon_x4");
+  EXPECT_STREQ(select_kernel(OpKind::kLinear, Isa::kNeon).function, "f32_linear__neon_8x8");
   for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1, OpKind::kLinear})
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
   for (OpKind kind : {OpKind::kResizeBilinear, OpKind::kResizeBilinearScaled})
@@ -91,9 +94,9 @@ TEST(KernelSelection, NeonVariantsOrTheGenericFallback) {
 }
 
 TEST(KernelSelection, Avx512VariantsOrTheGenericFallback) {
-  EXPECT_EQ(select_kernel(OpKind::kConv3x3s1, Isa::kAvx512).function, "f32_conv3x3s1p1__avx512f_8x32");
-  EXPECT_EQ(select_kernel(OpKind::kConv3x3s2, Isa::kAvx512).function, "f32_conv3x3s2p1__avx512f_8x32");
-  EXPECT_EQ(select_kernel(OpKind::kConv1x1, Isa::kAvx512).function, "f32_conv1x1__avx512f_8x32");
+  EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kAvx512).function, "f32_conv3x3s1p1__avx512f_8x32");
+  EXPECT_STREQ(select_kernel(OpKind::kConv3x3s2, Isa::kAvx512).function, "f32_conv3x3s2p1__avx512f_8x32");
+  EXPECT_STREQ(select_kernel(OpKind::kConv1x1, Isa::kAvx512).function, "f32_conv1x1__avx512f_8x32");
   for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1})
     EXPECT_EQ(select_kernel(kind, Isa::kAvx512).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
   for (OpKind kind : kAllKinds) {
@@ -151,11 +154,25 @@ TEST(KernelSelection, PackedWeightsFollowTheSelectedLayout) {
     const auto& g = generic.layers.at(s.name);
     for (size_t i = 0; i < layer.weight.size(); ++i) ASSERT_EQ(generic.data[g.weight_offset + i], layer.weight[i]);
     for (int o = 0; o < s.out_c; ++o) ASSERT_EQ(generic.data[g.bias_offset + o], layer.bias[o]);
-    // neon: [ceil(out_c / 8)][in_c][taps][8], zeros past out_c, bias padded to a multiple of 8.
+    // neon: [ceil(out_c / 8)][in_c][taps][8], zeros past out_c, bias padded to a multiple of 8;
+    // the Winograd layers: [ceil(out_c / 8)][36][in_c][8] of G g G^T.
     const auto& n = neon.layers.at(s.name);
     const int padded = (s.out_c + 7) / 8 * 8;
+    const bool winograd = conv_op_kind(s) == OpKind::kConv3x3s1 && s.in_c >= 16 && s.out_c >= 16;
+    EXPECT_EQ(select_kernel(conv_op_kind(s), Isa::kNeon, {s.in_c, s.out_c}).layout,
+              winograd ? WeightLayout::kWinograd4x4Blocked8 : WeightLayout::kOutputBlocked8);
     for (int oc = 0; oc < padded; ++oc) {
       ASSERT_EQ(neon.data[n.bias_offset + oc], oc < s.out_c ? layer.bias[oc] : 0.0f) << "bias " << oc;
+      if (winograd) {
+        for (int ic = 0; ic < s.in_c; ++ic) {
+          float u[36] = {};
+          if (oc < s.out_c) kernels::winograd::transform_kernel(&layer.weight[(static_cast<size_t>(oc) * s.in_c + ic) * 9], u);
+          for (int p = 0; p < 36; ++p)
+            ASSERT_EQ(neon.data[n.weight_offset + ((static_cast<size_t>(oc / 8) * 36 + p) * s.in_c + ic) * 8 + oc % 8], u[p])
+                << "oc " << oc << " ic " << ic << " position " << p;
+        }
+        continue;
+      }
       for (int ic = 0; ic < s.in_c; ++ic) {
         for (int t = 0; t < taps; ++t) {
           const size_t packed = ((static_cast<size_t>(oc / 8) * s.in_c + ic) * taps + t) * 8 + oc % 8;
@@ -168,13 +185,46 @@ TEST(KernelSelection, PackedWeightsFollowTheSelectedLayout) {
   }
 }
 
-TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
-  const FoldedModel model = numbered_model();
+PlannedGraph planned_graph(Isa isa) {
   PlannedGraph planned;
   planned.graph = build_xfeat_graph(480, 360);
+  add_kernel_scratch(&planned.graph, isa);
   planned.arena_bytes = plan_graph_arena(&planned.graph, kArenaAlignment);
-  const std::string generic = emit_graph_cc(planned, pack_backbone(model, Isa::kGeneric), "test");
-  const std::string neon = emit_graph_cc(planned, pack_backbone(model, Isa::kNeon), "test");
+  return planned;
+}
+
+// The Winograd row serves XFeat's 3x3 stride-1 layers of 16 channels and more (block2 to
+// block_fusion), with arena scratch in one slot per output-channel range; block1's stay direct.
+TEST(KernelSelection, WinogradServesTheWideStride1Layers) {
+  EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kNeon, {24, 24}).function, "f32_conv3x3s1p1_wino4x4__neon_8x12");
+  EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kNeon, {8, 8}).function, "f32_conv3x3s1p1__neon_8x12");
+  EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kGeneric, {64, 64}).function, "f32_conv3x3s1p1__generic");
+  const PlannedGraph neon = planned_graph(Isa::kNeon);
+  std::vector<std::string> winograd;
+  for (const Op& op : neon.graph.ops) {
+    const KernelConfig& k = select_kernel(neon.graph, op, Isa::kNeon);
+    if (k.layout != WeightLayout::kWinograd4x4Blocked8) {
+      EXPECT_EQ(op.scratch, -1) << op.layer;
+      continue;
+    }
+    winograd.push_back(op.layer);
+    ASSERT_GE(op.scratch, 0) << op.layer;
+    const Buffer& scratch = neon.graph.buffers[op.scratch];
+    const OpSplit split = choose_split(neon.graph, op, k);
+    EXPECT_LE(scratch.c, kScratchSlots) << op.layer;
+    EXPECT_EQ(scratch.c, (split.n + split.grain - 1) / split.grain) << op.layer;
+    EXPECT_EQ(static_cast<size_t>(scratch.w), kernels::winograd::scratch_floats(neon.graph.buffers[op.inputs[0]].c));
+    EXPECT_EQ(scratch.first_op, scratch.last_op);
+  }
+  EXPECT_EQ(winograd, (std::vector<std::string>{"block2.0", "block2.1", "block3.1", "block4.1", "block4.2", "block5.1",
+                                                "block5.2", "block_fusion.0", "block_fusion.1"}));
+}
+
+TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
+  const FoldedModel model = numbered_model();
+  const std::string generic = emit_graph_cc(planned_graph(Isa::kGeneric), pack_backbone(model, Isa::kGeneric), "test");
+  const std::string neon = emit_graph_cc(planned_graph(Isa::kNeon), pack_backbone(model, Isa::kNeon), "test");
+  EXPECT_NE(neon.find("kernels::f32_conv3x3s1p1_wino4x4__neon_8x12("), std::string::npos);
   EXPECT_EQ(generic.find("__neon"), std::string::npos);
   EXPECT_EQ(generic.find("runtime/kernels/arm/kernels_neon.h"), std::string::npos);
   EXPECT_NE(generic.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
@@ -185,7 +235,7 @@ TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
     EXPECT_NE(neon.find(call), std::string::npos) << call;
   EXPECT_EQ(neon.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
   EXPECT_NE(neon.find("kWeightsSource, \"neon\""), std::string::npos) << "the graph records its ISA";
-  const std::string avx512 = emit_graph_cc(planned, pack_backbone(model, Isa::kAvx512), "test");
+  const std::string avx512 = emit_graph_cc(planned_graph(Isa::kAvx512), pack_backbone(model, Isa::kAvx512), "test");
   EXPECT_NE(avx512.find("#include \"runtime/kernels/x86/kernels_avx512.h\""), std::string::npos);
   EXPECT_NE(avx512.find("kernels::f32_conv1x1__avx512f_8x32("), std::string::npos);
   EXPECT_EQ(avx512.find("__neon"), std::string::npos);

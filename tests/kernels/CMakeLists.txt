@@ -18,6 +18,10 @@ xfeat_add_test(test_kernels
   LIBS xfeat_kernels xfeat_codegen_model
 )
 
+# Winograd F(4x4, 3x3) against the exact direct convolution: the generic kernel, and on aarch64
+# the NEON one.
+xfeat_add_test(test_kernels_winograd SOURCES winograd_test.cc LIBS xfeat_kernels)
+
 # SIMD kernels against the generic ones: the blocked-weight convolutions of this target (NEON on
 # aarch64, AVX-512 on x86-64, blocked_conv_kernels.h) and, on aarch64, the NEON softmax, resizes
 # and the fine_matcher's linear GEMM. Cross builds run it under qemu-aarch64.
