@@ -80,17 +80,25 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
         << off(in->h * in->w) << ", " << o << off(in->h * in->w) << ", 1e-5f);";
       break;
     case OpKind::kConv3x3s1:
-    case OpKind::kConv3x3s2:  // output channels
-      s << fn << in->c
-        << ", " << in->h << ", " << in->w << ", " << i0 << ", " << count(out.c) << ", " << wptr(false)
-        << off(in->c * 9) << ", " << wptr(true) << off(1) << ", " << o << off(out.h * out.w) << ", " << clamp
-        << ");";
+    case OpKind::kConv3x3s2:
+    case OpKind::kConv1x1: {
+      // Output channels: a sub-call on channels [b, e), all rows (pixels). Rows (pixels): every
+      // channel, the kernel's range [b, e) of the whole tensors.
+      const bool by_channels = split.dim == SplitDim::kOutChannels;
+      const auto channel_off = [&](long long stride) { return by_channels ? off(stride) : std::string(); };
+      const int taps = op.kind == OpKind::kConv1x1 ? 1 : 9;
+      const int extent = op.kind == OpKind::kConv1x1 ? out.h * out.w : out.h;
+      const std::string range = split.split() && !by_channels ? "b, e" : "0, " + std::to_string(extent);
+      s << fn << in->c << ", ";
+      if (op.kind == OpKind::kConv1x1)
+        s << in->h * in->w;
+      else
+        s << in->h << ", " << in->w;
+      s << ", " << i0 << ", " << (by_channels ? count(out.c) : std::to_string(out.c)) << ", " << wptr(false)
+        << channel_off(in->c * taps) << ", " << wptr(true) << channel_off(1) << ", " << o
+        << channel_off(out.h * out.w) << ", " << clamp << ", " << range << ");";
       break;
-    case OpKind::kConv1x1:  // output channels
-      s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << count(out.c)
-        << ", " << wptr(false) << off(in->c) << ", " << wptr(true) << off(1) << ", " << o << off(out.h * out.w)
-        << ", " << clamp << ");";
-      break;
+    }
     case OpKind::kAvgPool4:
       if (split.dim == SplitDim::kRows)  // one plane: output rows [b, e) read input rows [4b, 4e)
         s << fn << "1, (e - b) * 4, " << in->w << ", " << i0 << off(4 * in->w)

@@ -1,5 +1,8 @@
 // How the generated code shares one op among the threads of the runtime's ThreadPool: which
-// dimension is cut into contiguous ranges, and at what granularity. The emitter turns a split op
+// dimension is cut into contiguous ranges, and at what granularity. Convolutions are cut by output
+// channels or by output rows (1x1: pixels), whichever balances kSplitThreads threads better
+// (conv_split_work): a channel range reads (and the 3x3 kernels pack) the whole input, a row range
+// only its rows and their halo, so rows also avoid repeating the packing on every thread. The emitter turns a split op
 // into `pool.parallel_for(n, grain, [&](int b, int e) { kernel(range [b, e)); })`, a sub-call of
 // the same kernel with offset pointers, so every element is computed by the same code whatever
 // the thread count: results are bit-identical at 1, 2, 3 or 4 threads.
@@ -13,7 +16,9 @@ enum class SplitDim {
   kNone,         // one call on the calling thread (ops whose kernels take no sub-range)
   kOutChannels,  // convolutions: a range of output channels, weights and bias offset with it
   kChannels,     // per-channel ops (resize, instance norm, pooling of several channels)
-  kRows,         // output rows of a single plane (the frame conversion, pooling of one channel)
+  kRows,         // output rows: of a single plane (the frame conversion, pooling of one channel), or
+                 // of every channel (3x3 convolutions, whose kernels take a row range)
+  kPixels,       // pixels of every channel (1x1 convolutions, whose kernels take a pixel range)
   kElements,     // elementwise ops over the flat tensor
 };
 
@@ -33,8 +38,23 @@ constexpr int kConvChannelGrain = 8;
 // Elements per range of elementwise ops: 16 floats, a 64-byte cache line (no two threads write
 // one line) and a multiple of every vector width, so no range but the last has a tail.
 constexpr int kElementGrain = 16;
+// Pixels per range of a 1x1 convolution: a multiple of both main tiles (NEON 12, AVX-512 32
+// pixels) and of kElementGrain, so only the last range has tile tails.
+constexpr int kPixelGrain = 96;
+// The thread count a convolution's split is chosen for (the four cores of a Cortex-A53 board):
+// whichever of output channels and output rows (pixels) leaves the busiest of these threads the
+// least work. Any thread count gives the same bits; this only sets what balances best.
+constexpr int kSplitThreads = 4;
 
 OpSplit choose_split(const Graph& g, const Op& op);
-const char* split_dim_name(SplitDim dim);  // "out_channels", "channels", "rows", "elements", "none"
+
+// A convolution's work on the busiest of kSplitThreads threads, in multiply-adds (the panel
+// packing of 3x3 kernels counted as one per copied float), split by output channels or by output
+// rows (1x1: pixels). choose_split takes the smaller; ties go to channels.
+struct ConvSplitWork {
+  double by_channels = 0, by_rows = 0;
+};
+ConvSplitWork conv_split_work(const Graph& g, const Op& op);
+const char* split_dim_name(SplitDim dim);  // "out_channels", "channels", "rows", "pixels", "elements", "none"
 
 }  // namespace xfeat::codegen

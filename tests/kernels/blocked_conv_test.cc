@@ -93,6 +93,17 @@ TEST_P(BlockedConv, Conv1x1FusedClamp) {
   tester().kernel_size(1).in_c(9).out_c(13).h(3).w(29).clamp(-0.5f, 0.75f).Test();
 }
 
+// Row (3x3) and pixel (1x1) ranges, as the graph's splits call them: the same bits as one call,
+// across segments, tile tails and partial output blocks.
+TEST_P(BlockedConv, RangesMatchOneCall) {
+  for (int ranges : {2, 3, 5}) {
+    tester().kernel_size(3).stride(1).in_c(5).out_c(12).h(13).w(137).relu().ranges(ranges).Test();
+    tester().kernel_size(3).stride(2).in_c(5).out_c(12).h(13).w(137).relu().ranges(ranges).Test();
+    tester().kernel_size(1).in_c(9).out_c(13).h(7).w(41).ranges(ranges).Test();
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
+
 // Every convolution of one 480x352 XFeat forward pass (the 360-row frame resized to a multiple of
 // 32), unclamped so negative sums are compared too. Sizes follow the strides in backbone_layers()
 // order (skip1.1 comes after block1 and runs at its output size, the 4x4-pooled input), except

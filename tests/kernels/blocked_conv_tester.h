@@ -57,8 +57,12 @@ class BlockedConvTester : public ConvTestParams<BlockedConvTester> {
     GuardedBuffer expected(out_size(), kOutputGuard);
     GuardedBuffer got(out_size(), kOutputGuard);
     run_generic(d.in.data(), d.weights.data(), d.bias.data(), expected.data(), out_min_, out_max_);
-    run_simd(d.in.data(), packed_w.data(), packed_b.data(), got.data());
+    call_in_ranges([&](int begin, int end) { run_simd(d.in.data(), packed_w.data(), packed_b.data(), got.data(), begin, end); });
     ASSERT_TRUE(got.guards_intact()) << kernel().name << " wrote outside its output; " << params();
+    expect_same_as_one_call(got.data(), [&](float* whole, int extent) {
+      run_simd(d.in.data(), packed_w.data(), packed_b.data(), whole, 0, extent);
+    });
+    if (::testing::Test::HasFatalFailure()) return;
 
     // Error scale: the generic kernel on magnitudes, unclamped.
     const GuardedBuffer abs_in = absolute_values(d.in.data(), d.in.size());
@@ -76,17 +80,18 @@ class BlockedConvTester : public ConvTestParams<BlockedConvTester> {
   // The generic kernels (the specification), and the set's SIMD ones with the tester's clamp.
   void run_generic(const float* in, const float* wt, const float* b, float* out, float lo, float hi) const {
     if (kernel_ == 1) {
-      f32_conv1x1__generic(in_c_, h_ * w_, in, out_c_, wt, b, out, lo, hi);
+      f32_conv1x1__generic(in_c_, h_ * w_, in, out_c_, wt, b, out, lo, hi, 0, h_ * w_);
     } else {
       (stride_ == 1 ? f32_conv3x3s1p1__generic : f32_conv3x3s2p1__generic)(in_c_, h_, w_, in, out_c_, wt, b, out, lo,
-                                                                             hi);
+                                                                             hi, 0, out_h());
     }
   }
-  void run_simd(const float* in, const float* wt, const float* b, float* out) const {
+  // The SIMD kernel on rows (3x3) or pixels (1x1) [begin, end).
+  void run_simd(const float* in, const float* wt, const float* b, float* out, int begin, int end) const {
     if (kernel_ == 1) {
-      kernel().pointwise(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      kernel().pointwise(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_, begin, end);
     } else {
-      kernel().spatial(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
+      kernel().spatial(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_, begin, end);
     }
   }
 

@@ -28,5 +28,12 @@ TEST(F32Conv1x1Generic, FusedClamp) {
   }
 }
 
+TEST(F32Conv1x1Generic, PixelRangesMatchOneCall) {
+  for (int ranges : {2, 3, 5}) {
+    ConvTester().kernel_size(1).in_c(9).out_c(13).h(7).w(11).relu().ranges(ranges).Test(f32_conv1x1__generic);
+    if (HasFatalFailure()) return;
+  }
+}
+
 }  // namespace
 }  // namespace xfeat::kernels

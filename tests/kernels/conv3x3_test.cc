@@ -49,5 +49,15 @@ TEST(F32Conv3x3s2p1Generic, WideRows) {
   ConvTester().kernel_size(3).stride(2).in_c(2).out_c(5).h(5).w(481).relu().Test(f32_conv3x3s2p1__generic);
 }
 
+// Row ranges (the graph's row splits): halo rows read from the neighbours, padding only at the
+// image border, the same bits as one call.
+TEST(F32Conv3x3Generic, RowRangesMatchOneCall) {
+  for (int ranges : {2, 3, 5}) {
+    ConvTester().kernel_size(3).stride(1).in_c(3).out_c(6).h(11).w(13).relu().ranges(ranges).Test(f32_conv3x3s1p1__generic);
+    ConvTester().kernel_size(3).stride(2).in_c(3).out_c(6).h(11).w(13).relu().ranges(ranges).Test(f32_conv3x3s2p1__generic);
+    if (HasFatalFailure()) return;
+  }
+}
+
 }  // namespace
 }  // namespace xfeat::kernels

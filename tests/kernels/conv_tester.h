@@ -11,6 +11,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -20,10 +21,12 @@
 
 namespace xfeat::kernels::testing {
 
+// The last two arguments: the range of output rows (3x3) or pixels (1x1) to compute.
 using Conv3x3Fn = void (*)(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                           const float* bias, float* out, float out_min, float out_max);
+                           const float* bias, float* out, float out_min, float out_max, int row_begin, int row_end);
 using Conv1x1Fn = void (*)(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                           const float* bias, float* out, float out_min, float out_max);
+                           const float* bias, float* out, float out_min, float out_max, int pixel_begin,
+                           int pixel_end);
 
 // What ConvTester and BlockedConvTester share: the builder's parameters (the setters return the
 // tester: CRTP), their text, the seeded inputs and the check of every output. Tester::params()
@@ -40,15 +43,18 @@ class ConvTestParams {
   Tester& clamp(float lo, float hi) { out_min_ = lo; out_max_ = hi; return self(); }
   Tester& relu() { return clamp(0.0f, INFINITY); }
   Tester& seed(uint32_t s) { seed_ = s; return self(); }
+  // The kernel under test runs as `n` calls on consecutive, unequal ranges of output rows (3x3)
+  // or pixels (1x1), as the graph's row splits call it; the result must be bit-identical to one call.
+  Tester& ranges(int n) { ranges_ = n; return self(); }
 
   int out_h() const { return reference::conv_out_size(h_, kernel_, stride_); }
   int out_w() const { return reference::conv_out_size(w_, kernel_, stride_); }
 
   // "conv<k>x<k>s<s> in_c=.. out_c=.. h=.. w=.. clamp=[lo, hi] seed=..".
   std::string shape() const {
-    char text[200];
-    std::snprintf(text, sizeof(text), "conv%dx%ds%d in_c=%d out_c=%d h=%d w=%d clamp=[%g, %g] seed=%u", kernel_,
-                  kernel_, stride_, in_c_, out_c_, h_, w_, out_min_, out_max_, seed_);
+    char text[220];
+    std::snprintf(text, sizeof(text), "conv%dx%ds%d in_c=%d out_c=%d h=%d w=%d clamp=[%g, %g] seed=%u ranges=%d",
+                  kernel_, kernel_, stride_, in_c_, out_c_, h_, w_, out_min_, out_max_, seed_, ranges_);
     return text;
   }
 
@@ -69,6 +75,29 @@ class ConvTestParams {
   }
 
   size_t out_size() const { return static_cast<size_t>(out_c_) * out_h() * out_w(); }
+
+  // call(begin, end) over `ranges_` consecutive ranges covering the kernel's rows (3x3) or pixels
+  // (1x1); boundaries at extent * i * i / ranges^2, so the ranges differ in size (some are empty).
+  template <typename Call>
+  void call_in_ranges(Call call) const {
+    const int extent = kernel_ == 1 ? out_h() * out_w() : out_h();
+    int begin = 0;
+    for (int i = 1; i <= ranges_; ++i) {
+      const int end = static_cast<int>(static_cast<long long>(extent) * i * i / (ranges_ * ranges_));
+      call(begin, end);
+      begin = end;
+    }
+  }
+  // After a ranged run into `got`: one call on the whole extent gives the same bits.
+  template <typename Call>
+  void expect_same_as_one_call(const float* got, Call call) const {
+    if (ranges_ == 1) return;
+    GuardedBuffer whole(out_size(), kOutputGuard);
+    call(whole.data(), kernel_ == 1 ? out_h() * out_w() : out_h());
+    for (size_t i = 0; i < out_size(); ++i)
+      ASSERT_EQ(std::memcmp(&got[i], &whole.data()[i], sizeof(float)), 0)
+          << static_cast<const Tester&>(*this).params() << ": ranged calls differ from one call at " << i;
+  }
   // K: the terms of one output's sum (the taps of every input channel and the bias).
   double reduction() const { return static_cast<double>(in_c_) * kernel_ * kernel_ + 1; }
 
@@ -97,6 +126,7 @@ class ConvTestParams {
   float out_min_ = -INFINITY;
   float out_max_ = INFINITY;
   uint32_t seed_ = kSeed;
+  int ranges_ = 1;
 
  private:
   Tester& self() { return static_cast<Tester&>(*this); }
@@ -108,16 +138,16 @@ class ConvTester : public ConvTestParams<ConvTester> {
 
   void Test(Conv3x3Fn conv) const {
     ASSERT_EQ(kernel_, 3) << params();
-    Run([&](const float* in, const float* wt, const float* b, float* out) {
-      conv(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_);
+    Run([&](const float* in, const float* wt, const float* b, float* out, int begin, int end) {
+      conv(in_c_, h_, w_, in, out_c_, wt, b, out, out_min_, out_max_, begin, end);
     });
   }
 
   void Test(Conv1x1Fn conv) const {
     ASSERT_EQ(kernel_, 1) << params();
     ASSERT_EQ(stride_, 1) << params();
-    Run([&](const float* in, const float* wt, const float* b, float* out) {
-      conv(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_);
+    Run([&](const float* in, const float* wt, const float* b, float* out, int begin, int end) {
+      conv(in_c_, h_ * w_, in, out_c_, wt, b, out, out_min_, out_max_, begin, end);
     });
   }
 
@@ -126,7 +156,11 @@ class ConvTester : public ConvTestParams<ConvTester> {
   void Run(RunKernel run_kernel) const {
     const Inputs d = make_inputs();
     GuardedBuffer out(out_size(), kOutputGuard);
-    run_kernel(d.in.data(), d.weights.data(), d.bias.data(), out.data());
+    call_in_ranges([&](int begin, int end) { run_kernel(d.in.data(), d.weights.data(), d.bias.data(), out.data(), begin, end); });
+    expect_same_as_one_call(out.data(), [&](float* whole, int extent) {
+      run_kernel(d.in.data(), d.weights.data(), d.bias.data(), whole, 0, extent);
+    });
+    if (::testing::Test::HasFatalFailure()) return;
 
     std::vector<double> ref, magnitude;
     reference::conv2d(in_c_, h_, w_, d.in.data(), out_c_, kernel_, stride_, d.weights.data(), d.bias.data(), ref,

@@ -85,11 +85,14 @@ TEST(XFeatConvShapes, MatchReference) {
 
 void run_layer(const XFeatConvLayer& layer, const float* in, const float* weights, const float* bias, float* out) {
   if (layer.kernel == 1) {
-    f32_conv1x1__generic(layer.in_c, layer.in_h * layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY);
+    f32_conv1x1__generic(layer.in_c, layer.in_h * layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY, 0,
+                         layer.in_h * layer.in_w);
   } else if (layer.stride == 1) {
-    f32_conv3x3s1p1__generic(layer.in_c, layer.in_h, layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY);
+    f32_conv3x3s1p1__generic(layer.in_c, layer.in_h, layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY, 0,
+                             layer.in_h);
   } else {
-    f32_conv3x3s2p1__generic(layer.in_c, layer.in_h, layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY);
+    f32_conv3x3s2p1__generic(layer.in_c, layer.in_h, layer.in_w, in, layer.out_c, weights, bias, out, 0.0f, INFINITY, 0,
+                             (layer.in_h + 1) / 2);
   }
 }
 

@@ -104,8 +104,10 @@ void tile_8x1(const Block& b, const float* in, size_t p) {
 }  // namespace
 
 void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                           const float* bias, float* out, float out_min, float out_max) {
+                           const float* bias, float* out, float out_min, float out_max, int pixel_begin,
+                           int pixel_end) {
   assert(in_c > 0 && pixels > 0 && out_c > 0);
+  assert(0 <= pixel_begin && pixel_begin <= pixel_end && pixel_end <= pixels);
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
   assert(!(out_min > out_max));
   assert(out + static_cast<size_t>(out_c) * pixels <= in || in + static_cast<size_t>(in_c) * pixels <= out);
@@ -116,8 +118,8 @@ void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, co
   b.pixels = static_cast<size_t>(pixels);
   b.out_min = out_min;
   b.out_max = out_max;
-  for (int p0 = 0; p0 < pixels; p0 += kPixelChunk) {
-    const int end = std::min(p0 + kPixelChunk, pixels);
+  for (int p0 = pixel_begin; p0 < pixel_end; p0 += kPixelChunk) {
+    const int end = std::min(p0 + kPixelChunk, pixel_end);
     for (int ob = 0; ob < blocks; ++ob) {
       const int valid = std::min(kTileRows, out_c - ob * kTileRows);
       b.weights = weights + static_cast<size_t>(ob) * in_c * kTileRows;

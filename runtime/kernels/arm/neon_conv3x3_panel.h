@@ -202,8 +202,8 @@ struct PanelRow {
   ptrdiff_t off1, off2;
 };
 
-// The kernel with stride Packing::kStride (out is out_c x ((h-1)/s+1) x ((w-1)/s+1)). Per output
-// row y and segment of at most Packing::kSegmentCols output columns, input rows s*y-1 .. s*y+1 of
+// The kernel with stride Packing::kStride (out is out_c x ((h-1)/s+1) x ((w-1)/s+1)), output rows
+// [row_begin, row_end). Per output row y and segment of at most Packing::kSegmentCols output columns, input rows s*y-1 .. s*y+1 of
 // a chunk of input channels are packed into the stack panel, then every tile of the segment runs
 // (conv3x3_panel_tiles). Chunks after the first reload the partial sums from out; only the last
 // clamps. Packing supplies:
@@ -214,7 +214,7 @@ struct PanelRow {
 //     src (nullptr: a padding row) from input column x0 = s*xs - 1 on, zeros outside 0..w-1.
 template <typename Packing>
 void conv3x3p1_panels(int in_c, int h, int w, const float* in, int out_c, const float* weights, const float* bias,
-                      float* out, float out_min, float out_max) {
+                      float* out, float out_min, float out_max, int row_begin, int row_end) {
   constexpr int s = Packing::kStride;
   assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
@@ -222,6 +222,7 @@ void conv3x3p1_panels(int in_c, int h, int w, const float* in, int out_c, const 
   assert(static_cast<size_t>(std::max(in_c, out_c)) * h * w <= static_cast<size_t>(INT_MAX));
   const int out_h = (h - 1) / s + 1;
   const int out_w = (w - 1) / s + 1;
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= out_h);
   // Partial sums live in out between chunks, so it must not overlap the input it reads.
   assert(out + static_cast<size_t>(out_c) * out_h * out_w <= in || in + static_cast<size_t>(in_c) * h * w <= out);
 
@@ -229,7 +230,7 @@ void conv3x3p1_panels(int in_c, int h, int w, const float* in, int out_c, const 
   const size_t in_plane = static_cast<size_t>(h) * w;
   const size_t plane = static_cast<size_t>(out_h) * out_w;
   const size_t block_stride = static_cast<size_t>(in_c) * kTaps3x3 * kTileRows;
-  for (int y = 0; y < out_h; ++y) {
+  for (int y = row_begin; y < row_end; ++y) {
     for (int xs = 0; xs < out_w; xs += Packing::kSegmentCols) {
       const int cols = std::min(Packing::kSegmentCols, out_w - xs);
       const PanelRow row = Packing::panel_row(panel_tile_cols(cols));

@@ -63,8 +63,10 @@ void conv_row_block(int in_c, int h, int w, const float* __restrict in, const fl
 }  // namespace
 
 void f32_conv3x3s1p1__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                              const float* bias, float* out, float out_min, float out_max) {
+                              const float* bias, float* out, float out_min, float out_max, int row_begin,
+                              int row_end) {
   assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= h);
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
   assert(!(out_min > out_max));
   // Row offsets are int: the largest XFeat tensor (4 x 352 x 480) is far below INT_MAX.
@@ -76,13 +78,13 @@ void f32_conv3x3s1p1__generic(int in_c, int h, int w, const float* in, int out_c
   const size_t weights_per_output = static_cast<size_t>(in_c) * 9;
   int oc = 0;
   for (; oc + kOutputBlock <= out_c; oc += kOutputBlock) {
-    for (int y = 0; y < h; ++y) {
+    for (int y = row_begin; y < row_end; ++y) {
       conv_row_block<kOutputBlock>(in_c, h, w, in, weights + oc * weights_per_output, bias + oc, out + oc * plane,
                                    y, out_min, out_max);
     }
   }
   for (; oc < out_c; ++oc) {
-    for (int y = 0; y < h; ++y) {
+    for (int y = row_begin; y < row_end; ++y) {
       conv_row_block<1>(in_c, h, w, in, weights + oc * weights_per_output, bias + oc, out + oc * plane, y, out_min,
                         out_max);
     }

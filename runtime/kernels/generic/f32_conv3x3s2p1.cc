@@ -68,7 +68,8 @@ void conv_row_block(int in_c, int h, int w, const float* __restrict in, const fl
 }  // namespace
 
 void f32_conv3x3s2p1__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                              const float* bias, float* out, float out_min, float out_max) {
+                              const float* bias, float* out, float out_min, float out_max, int row_begin,
+                              int row_end) {
   assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
   assert(!(out_min > out_max));
@@ -79,16 +80,18 @@ void f32_conv3x3s2p1__generic(int in_c, int h, int w, const float* in, int out_c
   assert(out + out_c * out_plane <= in || in + static_cast<size_t>(in_c) * h * w <= out);
 
   const int out_h = (h + 1) / 2;
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= out_h);
+  (void)out_h;
   const size_t weights_per_output = static_cast<size_t>(in_c) * 9;
   int oc = 0;
   for (; oc + kOutputBlock <= out_c; oc += kOutputBlock) {
-    for (int y = 0; y < out_h; ++y) {
+    for (int y = row_begin; y < row_end; ++y) {
       conv_row_block<kOutputBlock>(in_c, h, w, in, weights + oc * weights_per_output, bias + oc,
                                    out + oc * out_plane, y, out_min, out_max);
     }
   }
   for (; oc < out_c; ++oc) {
-    for (int y = 0; y < out_h; ++y) {
+    for (int y = row_begin; y < row_end; ++y) {
       conv_row_block<1>(in_c, h, w, in, weights + oc * weights_per_output, bias + oc, out + oc * out_plane, y,
                         out_min, out_max);
     }

@@ -14,15 +14,23 @@ namespace xfeat::kernels {
 // 3x3 convolution, zero padding 1. weights OIHW [out_c][in_c][3][3], bias [out_c]. out must not
 // overlap in (convolutions accumulate in out).
 // s1: out is out_c x h x w.  s2: out is out_c x ((h+1)/2) x ((w+1)/2).
+// Only output rows [row_begin, row_end) of every channel are written (0, out_h: all of them): in
+// and out are the whole tensors, so a row range reads its halo rows and the image border is
+// padding. Every output element is computed the same way whatever the range (the graph's row
+// splits, op_split.h, stay bit-identical).
 void f32_conv3x3s1p1__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                              const float* bias, float* out, float out_min, float out_max);
+                              const float* bias, float* out, float out_min, float out_max, int row_begin,
+                              int row_end);
 void f32_conv3x3s2p1__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                              const float* bias, float* out, float out_min, float out_max);
+                              const float* bias, float* out, float out_min, float out_max, int row_begin,
+                              int row_end);
 
 // 1x1 convolution over `pixels` = h*w positions. weights [out_c][in_c], bias [out_c]. out must not
-// overlap in.
+// overlap in. Only pixels [pixel_begin, pixel_end) of every channel are written (0, pixels: all);
+// channels stay `pixels` floats apart.
 void f32_conv1x1__generic(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                          const float* bias, float* out, float out_min, float out_max);
+                          const float* bias, float* out, float out_min, float out_max, int pixel_begin,
+                          int pixel_end);
 
 // Non-overlapping 4x4 average pool (kernel 4, stride 4): out is c x h/4 x w/4.
 void f32_avgpool4x4s4__generic(int c, int h, int w, const float* in, float* out);

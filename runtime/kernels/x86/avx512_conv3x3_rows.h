@@ -64,13 +64,14 @@ inline void pack_panel_row<2>(const float* src, int w, int xs, int n, float* dst
 
 template <int kStride>
 void conv3x3_rows(int in_c, int h, int w, const float* in, int out_c, const float* weights, const float* bias,
-                  float* out, float out_min, float out_max) {
+                  float* out, float out_min, float out_max, int row_begin, int row_end) {
   assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
   assert(!(out_min > out_max));
   assert(static_cast<size_t>(std::max(in_c, out_c)) * h * w <= static_cast<size_t>(INT_MAX));
   const int out_h = kStride == 1 ? h : (h + 1) / 2;
   const int out_w = kStride == 1 ? w : (w + 1) / 2;
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= out_h);
   // Partial sums live in out between chunks, so it must not overlap the input it reads.
   assert(out + static_cast<size_t>(out_c) * out_h * out_w <= in || in + static_cast<size_t>(in_c) * h * w <= out);
 
@@ -84,7 +85,7 @@ void conv3x3_rows(int in_c, int h, int w, const float* in, int out_c, const floa
   p.plane = static_cast<size_t>(out_h) * out_w;
   p.out_min = out_min;
   p.out_max = out_max;
-  for (int y = 0; y < out_h; ++y) {
+  for (int y = row_begin; y < row_end; ++y) {
     for (int xs = 0; xs < out_w; xs += kSegmentCols) {
       const int cols = std::min(kSegmentCols, out_w - xs);
       const int span = kStride == 1 ? cols + 2 : 2 * cols + 1;

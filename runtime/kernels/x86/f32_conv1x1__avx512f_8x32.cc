@@ -14,8 +14,10 @@
 namespace xfeat::kernels {
 
 void f32_conv1x1__avx512f_8x32(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                            const float* bias, float* out, float out_min, float out_max) {
+                            const float* bias, float* out, float out_min, float out_max, int pixel_begin,
+                            int pixel_end) {
   assert(in_c > 0 && pixels > 0 && out_c > 0);
+  assert(0 <= pixel_begin && pixel_begin <= pixel_end && pixel_end <= pixels);
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr);
   assert(!(out_min > out_max));
   avx512::ConvTiles<1> p;
@@ -33,7 +35,8 @@ void f32_conv1x1__avx512f_8x32(int in_c, int pixels, const float* in, int out_c,
   p.out_min = out_min;
   p.out_max = out_max;
   // One tile column at a time over every output channel: its in_c x 32 input slice stays in L1.
-  for (int x = 0; x < pixels; x += avx512::kTileCols) avx512::conv_tiles(p, x, std::min(x + avx512::kTileCols, pixels));
+  for (int x = pixel_begin; x < pixel_end; x += avx512::kTileCols)
+    avx512::conv_tiles(p, x, std::min(x + avx512::kTileCols, pixel_end));
 }
 
 }  // namespace xfeat::kernels

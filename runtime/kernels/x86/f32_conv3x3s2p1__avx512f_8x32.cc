@@ -10,8 +10,9 @@
 namespace xfeat::kernels {
 
 void f32_conv3x3s2p1__avx512f_8x32(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                 const float* bias, float* out, float out_min, float out_max) {
-  avx512::conv3x3_rows<2>(in_c, h, w, in, out_c, weights, bias, out, out_min, out_max);
+                                 const float* bias, float* out, float out_min, float out_max, int row_begin,
+                                 int row_end) {
+  avx512::conv3x3_rows<2>(in_c, h, w, in, out_c, weights, bias, out, out_min, out_max, row_begin, row_end);
 }
 
 }  // namespace xfeat::kernels

@@ -19,14 +19,16 @@ namespace xfeat::kernels {
 
 // 3x3 convolution, zero padding 1, bias and clamp fused: 8 output channels x 32 pixels per tile.
 // s1: out is out_c x h x w.  s2: out is out_c x ((h+1)/2) x ((w+1)/2). out must not overlap in.
+// Output rows [row_begin, row_end) only, as the generic kernels (kernels.h).
 // Stack: a 64 KiB panel (a thread running them needs that much stack).
 void f32_conv3x3s1p1__avx512f_8x32(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                   const float* bias, float* out, float out_min, float out_max);
+                                   const float* bias, float* out, float out_min, float out_max, int row_begin, int row_end);
 void f32_conv3x3s2p1__avx512f_8x32(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                   const float* bias, float* out, float out_min, float out_max);
+                                   const float* bias, float* out, float out_min, float out_max, int row_begin, int row_end);
 
-// 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 32 pixels per tile.
+// 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 32 pixels per tile;
+// pixels [pixel_begin, pixel_end) only, as the generic kernel.
 void f32_conv1x1__avx512f_8x32(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                               const float* bias, float* out, float out_min, float out_max);
+                               const float* bias, float* out, float out_min, float out_max, int pixel_begin, int pixel_end);
 
 }  // namespace xfeat::kernels
