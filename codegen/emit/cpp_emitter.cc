@@ -56,6 +56,8 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
       throw CodegenError("op offset overflows int: " + op_label(g, op));
     return stride == 1 ? std::string(" + b") : " + b * " + std::to_string(stride);
   };
+  // The kernel's own range arguments (kernels that take one): [b, e), or all of `full`.
+  auto range = [&](long long full) { return split.split() ? std::string("b, e") : "0, " + std::to_string(full); };
   const std::string clamp = op.relu ? "0.0f, kNoMax" : "-kNoMax, kNoMax";
   // The kernel for this op on the target ISA (kernel_selection.h); its weights were packed for it.
   const std::string fn = "kernels::" + select_kernel(op.kind, weights.isa).function + "(";
@@ -88,7 +90,7 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
       const auto channel_off = [&](long long stride) { return by_channels ? off(stride) : std::string(); };
       const int taps = op.kind == OpKind::kConv1x1 ? 1 : 9;
       const int extent = op.kind == OpKind::kConv1x1 ? out.h * out.w : out.h;
-      const std::string range = split.split() && !by_channels ? "b, e" : "0, " + std::to_string(extent);
+      const std::string rows = by_channels ? "0, " + std::to_string(extent) : range(extent);
       s << fn << in->c << ", ";
       if (op.kind == OpKind::kConv1x1)
         s << in->h * in->w;
@@ -96,7 +98,7 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
         s << in->h << ", " << in->w;
       s << ", " << i0 << ", " << (by_channels ? count(out.c) : std::to_string(out.c)) << ", " << wptr(false)
         << channel_off(in->c * taps) << ", " << wptr(true) << channel_off(1) << ", " << o
-        << channel_off(out.h * out.w) << ", " << clamp << ", " << range << ");";
+        << channel_off(out.h * out.w) << ", " << clamp << ", " << rows << ");";
       break;
     }
     case OpKind::kAvgPool4:
@@ -116,14 +118,14 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
       s << fn << count(out.c * static_cast<long long>(out.h) * out.w)
         << (split.split() ? "" : "u") << ", " << i0 << off(1) << ", " << o << off(1) << ");";
       break;
-    case OpKind::kSpaceToDepth8:
-      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ");";
+    case OpKind::kSpaceToDepth8:  // cell rows
+      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ", " << range(out.h) << ");";
       break;
-    case OpKind::kSoftmaxHeatmap8:
-      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ");";
+    case OpKind::kSoftmaxHeatmap8:  // cell rows
+      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ", " << range(in->h) << ");";
       break;
-    case OpKind::kL2NormChannels:
-      s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << o
+    case OpKind::kL2NormChannels:  // pixels
+      s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << o << ", " << range(in->h * in->w)
         << ");";
       break;
     case OpKind::kLinear:

@@ -69,12 +69,15 @@ OpSplit choose_split(const Graph& g, const Op& op) {
     case OpKind::kInstanceNorm:
       if (in->c > 1) return {SplitDim::kChannels, in->c, 1};
       return {};
-    // Kernels whose signature fixes plane strides from the full shape (space_to_depth8,
-    // softmax_heatmap8, l2norm over channels) or that run once on the frame: one call.
-    case OpKind::kResizeBilinearScaled:
+    // Cell rows, whichever the kernel's range counts (space_to_depth8: of its output, softmax:
+    // of its 65-channel input).
     case OpKind::kSpaceToDepth8:
+      return {SplitDim::kRows, out.h, 1};
     case OpKind::kSoftmaxHeatmap8:
+      return {SplitDim::kRows, in->h, 1};
     case OpKind::kL2NormChannels:
+      return {SplitDim::kPixels, in->h * in->w, kPixelGrain};
+    case OpKind::kResizeBilinearScaled:  // runs once on the frame (dense graphs only)
       return {};
     case OpKind::kLinear:  // no graph has one; the fine_matcher splits its rows itself
       return {};

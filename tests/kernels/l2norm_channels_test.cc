@@ -20,7 +20,7 @@ TEST(F32L2NormChannelsGeneric, MatchesTorch) {
   std::vector<float> in = pattern(kChannels * kPixels, 2.0f);
   for (int ch = 0; ch < kChannels; ++ch) in[ch * kPixels + 5] = 0.0f;
   std::vector<float> out(in.size());
-  f32_l2norm_channels__generic(kChannels, kPixels, in.data(), out.data());
+  f32_l2norm_channels__generic(kChannels, kPixels, in.data(), out.data(), 0, kPixels);
   for (size_t i = 0; i < out.size(); ++i) ASSERT_NEAR(out[i], torch_expected::kL2Norm3x6[i], 2e-7f) << "at " << i;
 }
 
@@ -31,7 +31,9 @@ TEST(F32L2NormChannelsGeneric, MatchesReference) {
       GuardedBuffer in(static_cast<size_t>(c) * pixels);
       fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
       GuardedBuffer out(in.size(), kOutputGuard);
-      f32_l2norm_channels__generic(c, pixels, in.data(), out.data());
+      // In two pixel ranges (the graph's split), the first possibly empty.
+      f32_l2norm_channels__generic(c, pixels, in.data(), out.data(), 0, pixels / 3);
+      f32_l2norm_channels__generic(c, pixels, in.data(), out.data(), pixels / 3, pixels);
       ASSERT_TRUE(out.guards_intact()) << "c=" << c << " pixels=" << pixels;
       std::vector<double> ref;
       reference::l2norm_channels(c, pixels, in.data(), ref);
@@ -45,8 +47,8 @@ TEST(F32L2NormChannelsGeneric, MatchesReference) {
 TEST(F32L2NormChannelsGeneric, InPlace) {
   std::vector<float> data = pattern(5 * 100);
   std::vector<float> separate(data.size());
-  f32_l2norm_channels__generic(5, 100, data.data(), separate.data());
-  f32_l2norm_channels__generic(5, 100, data.data(), data.data());
+  f32_l2norm_channels__generic(5, 100, data.data(), separate.data(), 0, 100);
+  f32_l2norm_channels__generic(5, 100, data.data(), data.data(), 0, 100);
   EXPECT_EQ(data, separate);
 }
 

@@ -24,8 +24,10 @@ void compare(int h, int w, float range, uint32_t seed) {
   fill_uniform(logits.data(), logits.size(), -range, range, rng);
   GuardedBuffer expected(static_cast<size_t>(64) * h * w, kOutputGuard);
   GuardedBuffer got(static_cast<size_t>(64) * h * w, kOutputGuard);
-  f32_softmax_heatmap8__generic(h, w, logits.data(), expected.data());
-  f32_softmax_heatmap8__neon_rr2_p5_x4(h, w, logits.data(), got.data());
+  f32_softmax_heatmap8__generic(h, w, logits.data(), expected.data(), 0, h);
+  // In two row ranges (the graph's row split), the first possibly empty.
+  f32_softmax_heatmap8__neon_rr2_p5_x4(h, w, logits.data(), got.data(), 0, h / 2);
+  f32_softmax_heatmap8__neon_rr2_p5_x4(h, w, logits.data(), got.data(), h / 2, h);
   ASSERT_TRUE(got.guards_intact()) << "h=" << h << " w=" << w << " range=" << range << " seed=" << seed;
   for (size_t i = 0; i < got.size(); ++i) {
     ASSERT_NEAR(got[i], expected[i], 1e-6 * expected[i] + FLT_MIN)

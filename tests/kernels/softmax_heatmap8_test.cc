@@ -22,7 +22,7 @@ constexpr int kLogits = 65;
 TEST(F32SoftmaxHeatmap8Generic, MatchesTorch) {
   const std::vector<float> logits = pattern(kLogits * 2 * 2, 4.0f);
   GuardedBuffer heat(16 * 16, kOutputGuard);
-  f32_softmax_heatmap8__generic(2, 2, logits.data(), heat.data());
+  f32_softmax_heatmap8__generic(2, 2, logits.data(), heat.data(), 0, 2);
   ASSERT_TRUE(heat.guards_intact());
   // ATen's vectorised exp and ours differ by ~1 ulp; probabilities are below 1.
   for (size_t i = 0; i < heat.size(); ++i) {
@@ -38,7 +38,9 @@ TEST(F32SoftmaxHeatmap8Generic, MatchesReference) {
       // Large logits: without the max subtraction exp would overflow.
       fill_uniform(logits.data(), logits.size(), -100.0f, 100.0f, rng);
       GuardedBuffer heat(static_cast<size_t>(64) * h * w, kOutputGuard);
-      f32_softmax_heatmap8__generic(h, w, logits.data(), heat.data());
+      // In two row ranges (the graph's row split), the first possibly empty.
+      f32_softmax_heatmap8__generic(h, w, logits.data(), heat.data(), 0, h / 2);
+      f32_softmax_heatmap8__generic(h, w, logits.data(), heat.data(), h / 2, h);
       ASSERT_TRUE(heat.guards_intact()) << "h=" << h << " w=" << w;
       std::vector<double> ref;
       reference::softmax_heatmap8(h, w, logits.data(), ref);

@@ -21,7 +21,7 @@ TEST(F32SpaceToDepth8Generic, MatchesTorchUnfold) {
   std::vector<float> in(kH * kW);
   for (size_t i = 0; i < in.size(); ++i) in[i] = static_cast<float>(i);
   GuardedBuffer out(in.size(), kOutputGuard);
-  f32_space_to_depth8__generic(kH, kW, in.data(), out.data());
+  f32_space_to_depth8__generic(kH, kW, in.data(), out.data(), 0, kH / 8);
   ASSERT_TRUE(out.guards_intact());
   for (size_t i = 0; i < out.size(); ++i) ASSERT_EQ(out[i], torch_expected::kSpaceToDepth16x24[i]) << "slot " << i;
 }
@@ -33,7 +33,9 @@ TEST(F32SpaceToDepth8Generic, MatchesReference) {
       GuardedBuffer in(static_cast<size_t>(h) * w);
       fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
       GuardedBuffer out(in.size(), kOutputGuard);
-      f32_space_to_depth8__generic(h, w, in.data(), out.data());
+      // In two row ranges (the graph's row split), the first possibly empty.
+      f32_space_to_depth8__generic(h, w, in.data(), out.data(), 0, h / 16);
+      f32_space_to_depth8__generic(h, w, in.data(), out.data(), h / 16, h / 8);
       ASSERT_TRUE(out.guards_intact()) << "h=" << h << " w=" << w;
       std::vector<float> ref;
       reference::space_to_depth8(h, w, in.data(), ref);

@@ -62,9 +62,9 @@ TEST_P(SparseKeypointsGolden, MatchesReference) {
   ASSERT_EQ(ref_desc.shape, (std::vector<int64_t>{ref_n, kDescriptorDim}));
 
   std::vector<float> heat(kNetW * kNetH), descriptor_map(feats.f32.size());
-  kernels::f32_softmax_heatmap8__generic(cells_h, cells_w, logits.f32.data(), heat.data());
+  kernels::f32_softmax_heatmap8__generic(cells_h, cells_w, logits.f32.data(), heat.data(), 0, cells_h);
   kernels::f32_l2norm_channels__generic(kDescriptorDim, cells_w * cells_h, feats.f32.data(),
-                                        descriptor_map.data());
+                                        descriptor_map.data(), 0, cells_w * cells_h);
 
   SparseKeypointSelector selector(kNetW, kNetH, kTopK);
   std::vector<float> xy(2 * kTopK), scores(kTopK), desc(kDescriptorDim * kTopK);

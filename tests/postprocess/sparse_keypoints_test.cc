@@ -69,7 +69,7 @@ struct Scene {
           descriptors[(c * kCellsH + y) * kCellsW + x] =
               static_cast<float>((c * 7 + y * 3 + x * 5) % 11 - 5) / 4.0f;
     kernels::f32_l2norm_channels__generic(kDescriptorDim, kCellsW * kCellsH, descriptors.data(),
-                                          descriptors.data());
+                                          descriptors.data(), 0, kCellsW * kCellsH);
   }
   SparseMaps maps() const { return {heat.data(), reliability.data(), descriptors.data(), kW, kH}; }
 };

@@ -103,12 +103,14 @@ void cells_x4(const float* cells, size_t plane, float* heat, size_t heat_w, int 
 
 }  // namespace
 
-void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, float* heat) {
+void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, float* heat, int row_begin,
+                                          int row_end) {
   assert(h > 0 && w > 0);
   assert(logits != nullptr && heat != nullptr);
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= h);
   const size_t plane = static_cast<size_t>(h) * w;
   const size_t heat_w = static_cast<size_t>(w) * kCell;
-  for (int y = 0; y < h; ++y) {
+  for (int y = row_begin; y < row_end; ++y) {
     const float* row = logits + static_cast<size_t>(y) * w;
     float* heat_row = heat + static_cast<size_t>(y) * kCell * heat_w;
     int x = 0;

@@ -55,8 +55,9 @@ void f32_linear__neon_8x8(int rows, int in_dim, const float* in, int out_dim, co
                           float* out, float out_min, float out_max);
 
 // Keypoint heatmap (see f32_softmax_heatmap8__generic), 4 cells per iteration, exp by a
-// 2-step range reduction and a degree-5 polynomial.
-void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, float* heat);
+// 2-step range reduction and a degree-5 polynomial; cell rows [row_begin, row_end).
+void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, float* heat, int row_begin,
+                                          int row_end);
 
 // Bilinear resize (see f32_resize_bilinear__generic / f32_resize_bilinear_scaled__generic), 4 output
 // columns per iteration: rows interpolated along x once each (the last two kept), then blended.

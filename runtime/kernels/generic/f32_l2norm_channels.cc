@@ -18,12 +18,13 @@ constexpr int kPixelChunk = 64;
 
 }  // namespace
 
-void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out) {
+void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out, int pixel_begin, int pixel_end) {
   assert(c > 0 && pixels > 0);
+  assert(0 <= pixel_begin && pixel_begin <= pixel_end && pixel_end <= pixels);
   assert(in != nullptr && out != nullptr);
   float norm[kPixelChunk];
-  for (int p_begin = 0; p_begin < pixels; p_begin += kPixelChunk) {
-    const int count = std::min(kPixelChunk, pixels - p_begin);
+  for (int p_begin = pixel_begin; p_begin < pixel_end; p_begin += kPixelChunk) {
+    const int count = std::min(kPixelChunk, pixel_end - p_begin);
     for (int i = 0; i < count; ++i) norm[i] = 0.0f;
     for (int ch = 0; ch < c; ++ch) {
       const float* src = in + static_cast<size_t>(ch) * pixels + p_begin;

@@ -14,14 +14,15 @@
 
 namespace xfeat::kernels {
 
-void f32_softmax_heatmap8__generic(int h, int w, const float* logits, float* heat) {
+void f32_softmax_heatmap8__generic(int h, int w, const float* logits, float* heat, int row_begin, int row_end) {
   constexpr int kCell = 8;
   constexpr int kBins = kCell * kCell;  // channel kBins is the "no keypoint" dustbin
   assert(h > 0 && w > 0);
   assert(logits != nullptr && heat != nullptr);
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= h);
   const size_t plane = static_cast<size_t>(h) * w;
   const int heat_w = w * kCell;
-  for (int y = 0; y < h; ++y) {
+  for (int y = row_begin; y < row_end; ++y) {
     for (int x = 0; x < w; ++x) {
       const float* cell = logits + static_cast<size_t>(y) * w + x;  // channel k at cell[k * plane]
       float max_logit = cell[0];

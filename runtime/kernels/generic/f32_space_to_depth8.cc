@@ -7,17 +7,18 @@
 
 namespace xfeat::kernels {
 
-void f32_space_to_depth8__generic(int h, int w, const float* in, float* out) {
+void f32_space_to_depth8__generic(int h, int w, const float* in, float* out, int row_begin, int row_end) {
   constexpr int kCell = 8;
   assert(h > 0 && w > 0 && h % kCell == 0 && w % kCell == 0);
   assert(in != nullptr && out != nullptr);
   const int cells_h = h / kCell;
   const int cells_w = w / kCell;
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= cells_h);
   const size_t out_plane = static_cast<size_t>(cells_h) * cells_w;
   for (int ky = 0; ky < kCell; ++ky) {
     for (int kx = 0; kx < kCell; ++kx) {
       float* dst = out + (ky * kCell + kx) * out_plane;
-      for (int y = 0; y < cells_h; ++y) {
+      for (int y = row_begin; y < row_end; ++y) {
         const float* src = in + static_cast<size_t>(y * kCell + ky) * w + kx;
         for (int x = 0; x < cells_w; ++x) dst[y * cells_w + x] = src[x * kCell];
       }

@@ -62,16 +62,18 @@ void f32_add__generic(size_t n, const float* a, const float* b, float* out);
 void f32_sigmoid__generic(size_t n, const float* in, float* out);
 
 // Unfold 8x8 cells into channels: out[ky*8+kx][y][x] = in[y*8+ky][x*8+kx]; in is h x w (one
-// channel, h and w multiples of 8), out is 64 x h/8 x w/8.
-void f32_space_to_depth8__generic(int h, int w, const float* in, float* out);
+// channel, h and w multiples of 8), out is 64 x h/8 x w/8. Cell rows [row_begin, row_end) of out
+// only (0, h/8: all), of the whole tensors.
+void f32_space_to_depth8__generic(int h, int w, const float* in, float* out, int row_begin, int row_end);
 
 // Keypoint heatmap: softmax over the 65 logit channels at each cell, dustbin (channel 64) dropped,
 // each cell's 64 probabilities laid out as its 8x8 pixels. logits 65 x h x w, heat (8h) x (8w).
-void f32_softmax_heatmap8__generic(int h, int w, const float* logits, float* heat);
+// Cell rows [row_begin, row_end) only (0, h: all), of the whole tensors.
+void f32_softmax_heatmap8__generic(int h, int w, const float* logits, float* heat, int row_begin, int row_end);
 
 // Divide each pixel's c-vector by max(||v||2, 1e-12) (torch.nn.functional.normalize, dim=1).
-// in and out are c x pixels; out may alias in.
-void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out);
+// in and out are c x pixels; out may alias in. Pixels [pixel_begin, pixel_end) only (0, pixels: all).
+void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out, int pixel_begin, int pixel_end);
 
 // Fully connected layer on a batch: out[r][o] = clamp(bias[o] + sum_i in[r][i] * W[o][i]), sums in
 // ascending i. weights_t is W transposed, in_dim x out_dim (weights_t[i * out_dim + o] = W[o][i]);
