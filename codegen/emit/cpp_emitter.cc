@@ -35,6 +35,9 @@ std::string dims(const Buffer& b) {
 // The layer ("block1.0") or, for weightless ops, the output buffer's name.
 std::string op_label(const Graph& g, const Op& op) { return op.layer.empty() ? g.buffers[op.output].name : op.layer; }
 
+// F.instance_norm's default eps, as XFeat's input normalisation uses it.
+constexpr char kInstanceNormEps[] = "1e-5f";
+
 // One op's kernel call. With a split, the call covers the range [b, e) of the split dimension
 // (the variables of the parallel_for lambda around it): counts become `e - b` and each pointer
 // advances by b times its stride along that dimension.
@@ -79,7 +82,7 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
     }
     case OpKind::kInstanceNorm:  // channels
       s << fn << count(in->c) << ", " << in->h * in->w << ", " << i0
-        << off(in->h * in->w) << ", " << o << off(in->h * in->w) << ", 1e-5f);";
+        << off(in->h * in->w) << ", " << o << off(in->h * in->w) << ", " << kInstanceNormEps << ");";
       break;
     case OpKind::kConv3x3s1:
     case OpKind::kConv3x3s2:
@@ -134,10 +137,46 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
   return s.str();
 }
 
+// "f32_instance_norm_partials__generic" out of "f32_instance_norm__generic" and "partials": one
+// pass of the selected kernel (kernels.h).
+std::string kernel_pass(const std::string& function, const std::string& pass) {
+  const size_t isa = function.find("__");
+  if (isa == std::string::npos) throw CodegenError("kernel without an ISA suffix: " + function);
+  return function.substr(0, isa) + "_" + pass + function.substr(isa);
+}
+
+// A 1-channel instance norm shared by the pool (SplitDim::kBlocks): block sums, mean, block sums
+// of squares, inverse deviation, then the normalisation by pixel ranges (kernels.h). The partial
+// sums live on the stack, one double per block.
+std::string emit_instance_norm_passes(const Graph& g, const Op& op, const PackedWeights& weights,
+                                      const OpSplit& split) {
+  const Buffer& in = g.buffers[op.inputs[0]];
+  const std::string fn = "kernels::" + select_kernel(op.kind, weights.isa).function;
+  const std::string pixels = std::to_string(in.h * in.w);
+  const std::string blocks = std::to_string(split.n);
+  const std::string i0 = buf_expr(g, op.inputs[0]);
+  std::ostringstream s;
+  s << "{  // blocks, then pixels\n"
+    << "    double partials[" << blocks << "];\n"
+    << "    auto sums = [&](const double* mean) {\n"
+    << "      pool.parallel_for(" << blocks << ", 1, [&](int b, int e) { " << kernel_pass(fn, "partials") << "("
+    << pixels << ", " << i0 << ", mean, b, e, partials + b); });\n"
+    << "      return kernels::instance_norm_total(" << blocks << ", partials);\n"
+    << "    };\n"
+    << "    const double mean = sums(nullptr) / " << pixels << ";\n"
+    << "    const double inv_std = kernels::instance_norm_inv_std(sums(&mean), " << pixels << ", "
+    << kInstanceNormEps << ");\n"
+    << "    pool.parallel_for(" << pixels << ", " << kElementGrain << ", [&](int b, int e) { "
+    << kernel_pass(fn, "apply") << "(" << i0 << ", mean, inv_std, " << buf_expr(g, op.output) << ", b, e); });\n"
+    << "  }";
+  return s.str();
+}
+
 // The statement run() executes for one op: the call, or a parallel_for over its split.
 std::string emit_parallel_statement(const Graph& g, const Op& op, const PackedWeights& weights) {
   const OpSplit split = choose_split(g, op);
   if (!split.split()) return emit_op(g, op, weights);
+  if (split.dim == SplitDim::kBlocks) return emit_instance_norm_passes(g, op, weights, split);
   return "pool.parallel_for(" + std::to_string(split.n) + ", " + std::to_string(split.grain) +
          ", [&](int b, int e) {  // " + split_dim_name(split.dim) + "\n    " + emit_op(g, op, weights, split) +
          "\n  });";

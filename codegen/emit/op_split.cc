@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "runtime/kernels/generic/kernels.h"
 #include "runtime/kernels/weight_layout.h"
 
 namespace xfeat::codegen {
@@ -65,8 +66,10 @@ OpSplit choose_split(const Graph& g, const Op& op) {
       // One plane (the frame's skip branch): by output rows, each reading its own 4 input rows.
       if (in->c == 1) return {SplitDim::kRows, out.h, 1};
       return {SplitDim::kChannels, out.c, 1};
-    case OpKind::kResizeBilinear:
     case OpKind::kInstanceNorm:
+      if (in->c == 1) return {SplitDim::kBlocks, kernels::instance_norm_blocks(in->h * in->w), 1};
+      return {SplitDim::kChannels, in->c, 1};
+    case OpKind::kResizeBilinear:
       if (in->c > 1) return {SplitDim::kChannels, in->c, 1};
       return {};
     // Cell rows, whichever the kernel's range counts (space_to_depth8: of its output, softmax:
@@ -93,6 +96,7 @@ const char* split_dim_name(SplitDim dim) {
     case SplitDim::kRows: return "rows";
     case SplitDim::kPixels: return "pixels";
     case SplitDim::kElements: return "elements";
+    case SplitDim::kBlocks: return "blocks";
   }
   return "none";
 }

@@ -20,6 +20,8 @@ enum class SplitDim {
                  // of every channel (3x3 convolutions, whose kernels take a row range)
   kPixels,       // pixels of every channel (1x1 convolutions, whose kernels take a pixel range)
   kElements,     // elementwise ops over the flat tensor
+  kBlocks,       // a 1-channel instance norm: its sums over fixed blocks of pixels, then its pixels
+                 // (kernels.h, f32_instance_norm_partials__generic)
 };
 
 struct OpSplit {
@@ -55,6 +57,7 @@ struct ConvSplitWork {
   double by_channels = 0, by_rows = 0;
 };
 ConvSplitWork conv_split_work(const Graph& g, const Op& op);
-const char* split_dim_name(SplitDim dim);  // "out_channels", "channels", "rows", "pixels", "elements", "none"
+// "out_channels", "channels", "rows", "pixels", "elements", "blocks", "none"
+const char* split_dim_name(SplitDim dim);
 
 }  // namespace xfeat::codegen

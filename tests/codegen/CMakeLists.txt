@@ -17,5 +17,6 @@ xfeat_add_test(test_codegen_cli SOURCES test_codegen_cli.cc LIBS xfeat_codegen_i
 target_compile_definitions(test_codegen_cli PRIVATE XFEAT_CODEGEN_PATH="$<TARGET_FILE:xfeat-codegen>")
 add_dependencies(test_codegen_cli xfeat-codegen)
 
-# Kernel selection per op and ISA, the weight layouts it implies, and the emitted kernel calls.
-xfeat_add_test(test_codegen_kernel_selection SOURCES test_kernel_selection.cc LIBS xfeat_codegen_lib)
+# Kernel selection per op and ISA, the weight layouts it implies, the emitted kernel calls and
+# how each op is split over threads.
+xfeat_add_test(test_codegen_kernel_selection SOURCES test_kernel_selection.cc test_op_split.cc LIBS xfeat_codegen_lib)

@@ -150,7 +150,7 @@ TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
   EXPECT_NE(neon.find("#include \"runtime/kernels/arm/kernels_neon.h\""), std::string::npos);
   for (const char* call : {"kernels::f32_conv3x3s1p1__neon_8x12(", "kernels::f32_conv3x3s2p1__neon_8x12(",
                            "kernels::f32_conv1x1__neon_8x12(", "kernels::f32_softmax_heatmap8__neon_rr2_p5_x4(",
-                           "kernels::f32_resize_bilinear__neon_x4(", "kernels::f32_instance_norm__generic("})
+                           "kernels::f32_resize_bilinear__neon_x4(", "kernels::f32_instance_norm_partials__generic("})
     EXPECT_NE(neon.find(call), std::string::npos) << call;
   EXPECT_EQ(neon.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
   EXPECT_NE(neon.find("kWeightsSource, \"neon\""), std::string::npos) << "the graph records its ISA";

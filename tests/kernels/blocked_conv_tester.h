@@ -57,7 +57,9 @@ class BlockedConvTester : public ConvTestParams<BlockedConvTester> {
     GuardedBuffer expected(out_size(), kOutputGuard);
     GuardedBuffer got(out_size(), kOutputGuard);
     run_generic(d.in.data(), d.weights.data(), d.bias.data(), expected.data(), out_min_, out_max_);
-    call_in_ranges([&](int begin, int end) { run_simd(d.in.data(), packed_w.data(), packed_b.data(), got.data(), begin, end); });
+    call_in_ranges([&](int begin, int end) {
+      run_simd(d.in.data(), packed_w.data(), packed_b.data(), got.data(), begin, end);
+    });
     ASSERT_TRUE(got.guards_intact()) << kernel().name << " wrote outside its output; " << params();
     expect_same_as_one_call(got.data(), [&](float* whole, int extent) {
       run_simd(d.in.data(), packed_w.data(), packed_b.data(), whole, 0, extent);

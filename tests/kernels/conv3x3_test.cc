@@ -53,8 +53,10 @@ TEST(F32Conv3x3s2p1Generic, WideRows) {
 // image border, the same bits as one call.
 TEST(F32Conv3x3Generic, RowRangesMatchOneCall) {
   for (int ranges : {2, 3, 5}) {
-    ConvTester().kernel_size(3).stride(1).in_c(3).out_c(6).h(11).w(13).relu().ranges(ranges).Test(f32_conv3x3s1p1__generic);
-    ConvTester().kernel_size(3).stride(2).in_c(3).out_c(6).h(11).w(13).relu().ranges(ranges).Test(f32_conv3x3s2p1__generic);
+    ConvTester t;
+    t.kernel_size(3).in_c(3).out_c(6).h(11).w(13).relu().ranges(ranges);
+    t.stride(1).Test(f32_conv3x3s1p1__generic);
+    t.stride(2).Test(f32_conv3x3s2p1__generic);
     if (HasFatalFailure()) return;
   }
 }

@@ -156,7 +156,9 @@ class ConvTester : public ConvTestParams<ConvTester> {
   void Run(RunKernel run_kernel) const {
     const Inputs d = make_inputs();
     GuardedBuffer out(out_size(), kOutputGuard);
-    call_in_ranges([&](int begin, int end) { run_kernel(d.in.data(), d.weights.data(), d.bias.data(), out.data(), begin, end); });
+    call_in_ranges([&](int begin, int end) {
+      run_kernel(d.in.data(), d.weights.data(), d.bias.data(), out.data(), begin, end);
+    });
     expect_same_as_one_call(out.data(), [&](float* whole, int extent) {
       run_kernel(d.in.data(), d.weights.data(), d.bias.data(), whole, 0, extent);
     });

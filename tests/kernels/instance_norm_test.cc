@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -56,6 +57,29 @@ TEST(F32InstanceNormGeneric, InPlace) {
   f32_instance_norm__generic(2, 50, data.data(), separate.data(), kEps);
   f32_instance_norm__generic(2, 50, data.data(), data.data(), kEps);
   EXPECT_EQ(data, separate);
+}
+
+// The passes the graph shares among threads (kernels.h), on uneven block and pixel ranges: the
+// same bits as one call.
+TEST(F32InstanceNormGeneric, PassesOnRangesMatchOneCall) {
+  const int pixels = 5 * kInstanceNormBlock + 77;
+  const std::vector<float> in = pattern(pixels, 3.0f);
+  std::vector<float> whole(in.size()), split(in.size());
+  f32_instance_norm__generic(1, pixels, in.data(), whole.data(), kEps);
+  const int blocks = instance_norm_blocks(pixels);
+  std::vector<double> partials(blocks);
+  auto sums = [&](const double* mean) {
+    const int bounds[] = {0, 1, 4, blocks};  // ranges [0, 1), [1, 4), [4, blocks)
+    for (int i = 0; i < 3; ++i)
+      f32_instance_norm_partials__generic(pixels, in.data(), mean, bounds[i], bounds[i + 1],
+                                          partials.data() + bounds[i]);
+    return instance_norm_total(blocks, partials.data());
+  };
+  const double mean = sums(nullptr) / pixels;
+  const double inv_std = instance_norm_inv_std(sums(&mean), pixels, kEps);
+  f32_instance_norm_apply__generic(in.data(), mean, inv_std, split.data(), 0, 1000);
+  f32_instance_norm_apply__generic(in.data(), mean, inv_std, split.data(), 1000, pixels);
+  EXPECT_EQ(0, std::memcmp(whole.data(), split.data(), whole.size() * sizeof(float)));
 }
 
 }  // namespace

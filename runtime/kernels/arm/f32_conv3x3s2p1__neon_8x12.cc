@@ -74,7 +74,8 @@ struct Stride2Packing {
 void f32_conv3x3s2p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
                                const float* bias, float* out, float out_min, float out_max, int row_begin,
                                int row_end) {
-  neon::conv3x3p1_panels<Stride2Packing>(in_c, h, w, in, out_c, weights, bias, out, out_min, out_max, row_begin, row_end);
+  neon::conv3x3p1_panels<Stride2Packing>(in_c, h, w, in, out_c, weights, bias, out, out_min, out_max, row_begin,
+                                          row_end);
 }
 
 }  // namespace xfeat::kernels

@@ -39,14 +39,17 @@ namespace xfeat::kernels {
 // Output rows [row_begin, row_end) only, as the generic kernels (kernels.h).
 // Stack: a 64 KiB panel (a thread running them needs that much stack).
 void f32_conv3x3s1p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                const float* bias, float* out, float out_min, float out_max, int row_begin, int row_end);
+                                const float* bias, float* out, float out_min, float out_max, int row_begin,
+                                int row_end);
 void f32_conv3x3s2p1__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                const float* bias, float* out, float out_min, float out_max, int row_begin, int row_end);
+                                const float* bias, float* out, float out_min, float out_max, int row_begin,
+                                int row_end);
 
 // 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 12 pixels per tile;
 // pixels [pixel_begin, pixel_end) only, as the generic kernel.
 void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                            const float* bias, float* out, float out_min, float out_max, int pixel_begin, int pixel_end);
+                            const float* bias, float* out, float out_min, float out_max, int pixel_begin,
+                            int pixel_end);
 
 // Fully connected layer on a batch (see f32_linear__generic): 8 rows x 8 outputs per tile; weights
 // [ceil(out_dim/8)][in_dim][8] and bias packed by pack_linear_weights(kOutputBlocked8). out must

@@ -203,10 +203,10 @@ struct PanelRow {
 };
 
 // The kernel with stride Packing::kStride (out is out_c x ((h-1)/s+1) x ((w-1)/s+1)), output rows
-// [row_begin, row_end). Per output row y and segment of at most Packing::kSegmentCols output columns, input rows s*y-1 .. s*y+1 of
-// a chunk of input channels are packed into the stack panel, then every tile of the segment runs
-// (conv3x3_panel_tiles). Chunks after the first reload the partial sums from out; only the last
-// clamps. Packing supplies:
+// [row_begin, row_end). Per output row y and segment of at most Packing::kSegmentCols output
+// columns, input rows s*y-1 .. s*y+1 of a chunk of input channels are packed into the stack panel,
+// then every tile of the segment runs (conv3x3_panel_tiles). Chunks after the first reload the
+// partial sums from out; only the last clamps. Packing supplies:
 //   kStride, kSegmentCols;
 //   PanelRow panel_row(int tile_cols): the panel row of a segment whose tiles compute tile_cols
 //     columns (panel_tile_cols);

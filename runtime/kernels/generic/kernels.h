@@ -55,6 +55,27 @@ void u8_to_f32__generic(int h, int w, const uint8_t* in, int stride_bytes, float
 // out may alias in.
 void f32_instance_norm__generic(int c, int pixels, const float* in, float* out, float eps);
 
+// The same for one plane in passes that threads can share, as the graph splits a 1-channel
+// instance norm (f32_instance_norm__generic is these passes in one call, so the bits agree):
+//   1. f32_instance_norm_partials over blocks [0, B): partials[b] = sum of block b's x (a call on
+//      blocks [b0, b1) writes partials[0 .. b1 - b0));
+//   2. mean = instance_norm_total(B, partials) / pixels;
+//   3. f32_instance_norm_partials with &mean: partials[b] = sum of block b's (x - mean)^2;
+//   4. inv_std = instance_norm_inv_std(instance_norm_total(B, partials), pixels, eps);
+//   5. f32_instance_norm_apply over pixel ranges covering [0, pixels).
+// Blocks are kInstanceNormBlock pixels (B = instance_norm_blocks(pixels)), fixed whatever the
+// split, and every sum is in double, in ascending pixel (block) order.
+constexpr int kInstanceNormBlock = 1024;
+inline int instance_norm_blocks(int pixels) { return (pixels + kInstanceNormBlock - 1) / kInstanceNormBlock; }
+void f32_instance_norm_partials__generic(int pixels, const float* in, const double* mean, int block_begin,
+                                         int block_end, double* partials);
+double instance_norm_total(int blocks, const double* partials);
+double instance_norm_inv_std(double squares, int pixels, float eps);
+// out[p] = (in[p] - mean) * inv_std in double, rounded once, for p in [pixel_begin, pixel_end);
+// out may alias in.
+void f32_instance_norm_apply__generic(const float* in, double mean, double inv_std, float* out, int pixel_begin,
+                                      int pixel_end);
+
 // out = a + b, n elements; out may alias a or b.
 void f32_add__generic(size_t n, const float* a, const float* b, float* out);
 

@@ -22,13 +22,16 @@ namespace xfeat::kernels {
 // Output rows [row_begin, row_end) only, as the generic kernels (kernels.h).
 // Stack: a 64 KiB panel (a thread running them needs that much stack).
 void f32_conv3x3s1p1__avx512f_8x32(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                   const float* bias, float* out, float out_min, float out_max, int row_begin, int row_end);
+                                   const float* bias, float* out, float out_min, float out_max, int row_begin,
+                                   int row_end);
 void f32_conv3x3s2p1__avx512f_8x32(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                   const float* bias, float* out, float out_min, float out_max, int row_begin, int row_end);
+                                   const float* bias, float* out, float out_min, float out_max, int row_begin,
+                                   int row_end);
 
 // 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 32 pixels per tile;
 // pixels [pixel_begin, pixel_end) only, as the generic kernel.
 void f32_conv1x1__avx512f_8x32(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                               const float* bias, float* out, float out_min, float out_max, int pixel_begin, int pixel_end);
+                               const float* bias, float* out, float out_min, float out_max, int pixel_begin,
+                               int pixel_end);
 
 }  // namespace xfeat::kernels

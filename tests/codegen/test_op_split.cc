@@ -1,0 +1,68 @@
+// How the generator shares each op among threads (codegen/emit/op_split.h) on the 480x360 graph:
+// full-resolution and few-channel convolutions by output rows, the 128-channel block5 by output
+// channels, one-channel 1x1 heads by pixels, and the ops that ran on one thread (softmax heatmap,
+// space_to_depth, l2norm, the frame's instance norm) split too; and the emitted calls pass the
+// range to the kernel instead of offsetting channels.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "codegen/emit/cpp_emitter.h"
+#include "codegen/emit/op_split.h"
+#include "codegen/graph/graph.h"
+
+namespace xfeat::codegen {
+namespace {
+
+std::map<std::string, OpSplit> splits_by_label(const Graph& g) {
+  std::map<std::string, OpSplit> splits;
+  for (const Op& op : g.ops) splits[op.layer.empty() ? g.buffers[op.output].name : op.layer] = choose_split(g, op);
+  return splits;
+}
+
+TEST(OpSplit, ConvolutionsTakeTheBetterBalancedDimension) {
+  const Graph g = build_xfeat_graph(480, 360);
+  const auto splits = splits_by_label(g);
+  for (const char* rows : {"block1.0", "block1.1", "block1.2", "block1.3", "block2.0", "block2.1", "block3.1",
+                           "block_fusion.0", "block_fusion.1"})
+    EXPECT_EQ(splits.at(rows).dim, SplitDim::kRows) << rows;
+  for (const char* channels : {"block5.0", "block5.1", "block5.2", "block4.1"})
+    EXPECT_EQ(splits.at(channels).dim, SplitDim::kOutChannels) << channels;
+  for (const char* pixels : {"keypoint_head.3", "heatmap_head.2", "skip1.1"})
+    EXPECT_EQ(splits.at(pixels).dim, SplitDim::kPixels) << pixels;
+  for (const Op& op : g.ops) {
+    if (op.kind != OpKind::kConv3x3s1 && op.kind != OpKind::kConv3x3s2 && op.kind != OpKind::kConv1x1) continue;
+    const ConvSplitWork w = conv_split_work(g, op);
+    const bool by_channels = choose_split(g, op).dim == SplitDim::kOutChannels;
+    EXPECT_LE(by_channels ? w.by_channels : w.by_rows, by_channels ? w.by_rows : w.by_channels) << op.layer;
+  }
+}
+
+TEST(OpSplit, OpsThatRanOnOneThreadAreSplit) {
+  const Graph g = build_xfeat_graph(480, 360);
+  const auto splits = splits_by_label(g);
+  EXPECT_EQ(splits.at("heatmap").dim, SplitDim::kRows);
+  EXPECT_EQ(splits.at("input_cells").dim, SplitDim::kRows);
+  EXPECT_EQ(splits.at("descriptor_map").dim, SplitDim::kPixels);
+  EXPECT_EQ(splits.at("input_normalized").dim, SplitDim::kBlocks);
+}
+
+TEST(OpSplit, RowSplitsPassTheRangeToTheKernel) {
+  const Graph g = build_xfeat_graph(480, 360);
+  PackedWeights weights;
+  weights.isa = Isa::kNeon;
+  weights.layers["block1.0"] = {0, 0};
+  for (const Op& op : g.ops) {
+    if (op.layer != "block1.0") continue;
+    const std::string call = emit_parallel_kernel_call(g, op, weights);
+    // Whole tensors, all 4 output channels, rows [b, e): no channel offsets.
+    EXPECT_NE(call.find("pool.parallel_for(352, 1, "), std::string::npos) << call;
+    EXPECT_NE(call.find(", 4, kWeights + 0, kWeights + 0, "), std::string::npos) << call;
+    EXPECT_NE(call.find(", b, e);"), std::string::npos) << call;
+    EXPECT_EQ(call.find(" + b"), std::string::npos) << call;
+  }
+}
+
+}  // namespace
+}  // namespace xfeat::codegen
