@@ -9,15 +9,18 @@
 #include <string>
 
 #include "codegen/emit/cpp_emitter.h"
+#include "codegen/emit/kernel_selection.h"
 #include "codegen/emit/op_split.h"
 #include "codegen/graph/graph.h"
 
 namespace xfeat::codegen {
 namespace {
 
+OpSplit split_of(const Graph& g, const Op& op) { return choose_split(g, op, select_kernel(g, op, Isa::kNeon)); }
+
 std::map<std::string, OpSplit> splits_by_label(const Graph& g) {
   std::map<std::string, OpSplit> splits;
-  for (const Op& op : g.ops) splits[op.layer.empty() ? g.buffers[op.output].name : op.layer] = choose_split(g, op);
+  for (const Op& op : g.ops) splits[op.layer.empty() ? g.buffers[op.output].name : op.layer] = split_of(g, op);
   return splits;
 }
 
@@ -33,8 +36,8 @@ TEST(OpSplit, ConvolutionsTakeTheBetterBalancedDimension) {
     EXPECT_EQ(splits.at(pixels).dim, SplitDim::kPixels) << pixels;
   for (const Op& op : g.ops) {
     if (op.kind != OpKind::kConv3x3s1 && op.kind != OpKind::kConv3x3s2 && op.kind != OpKind::kConv1x1) continue;
-    const ConvSplitWork w = conv_split_work(g, op);
-    const bool by_channels = choose_split(g, op).dim == SplitDim::kOutChannels;
+    const ConvSplitWork w = conv_split_work(g, op, select_kernel(g, op, Isa::kNeon).grain);
+    const bool by_channels = split_of(g, op).dim == SplitDim::kOutChannels;
     EXPECT_LE(by_channels ? w.by_channels : w.by_rows, by_channels ? w.by_rows : w.by_channels) << op.layer;
   }
 }
