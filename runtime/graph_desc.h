@@ -44,7 +44,8 @@ struct GraphOp {
   const char* kernel;  // the kernel function called ("f32_conv3x3s1p1__generic")
   int c, h, w;         // output shape
   long long macs;      // multiply-accumulates (0 for ops that are not convolutions)
-  const char* split;   // how threads share it: "out_channels", "channels", "rows", "pixels", "elements", "none"
+  const char* split;   // how threads share it: "out_channels", "channels", "rows", "pixels", "elements",
+                       // "blocks" (a 1-channel instance norm's passes), "none"
   int split_units;     // chunks it can make at most (threads beyond this wait at its barrier)
 };
 
