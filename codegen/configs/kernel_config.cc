@@ -58,29 +58,28 @@ const size_t kOpConfigCount = std::size(kOpConfigs);
 
 // Rows per op, the target ISAs' first and the generic specification last. Tiles are MR x NR
 // (output channels x pixels; the linear GEMM: batch rows x outputs), or 0 x the elements per
-// iteration of a vector loop. Kernels whose signature fixes plane strides from the full shape
-// (space_to_depth8, softmax_heatmap8, l2norm over channels, the scaled resize on the frame) take
-// no sub-range: kNone. The linear is in no graph (the fine_matcher splits its rows itself).
+// iteration of a vector loop. The scaled resize on the frame takes no sub-range: kNone. The linear is
+// in no graph (the fine_matcher splits its rows itself).
 const KernelConfig kKernelConfigs[] = {
     // op                           isa           function                                layout                          mr  nr  split                        grain              header
     {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1_wino4x4__neon_8x12", WeightLayout::kWinograd4x4Blocked8, 8, 12, SplitRule::kOutChannelsPerScratchSlot, kConvChannelGrain, kNeonHeader, winograd_serves, winograd_scratch},
-    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
-    {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
-    {OpKind::kConv3x3s1, Isa::kGeneric, "f32_conv3x3s1p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
+    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
+    {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
+    {OpKind::kConv3x3s1, Isa::kGeneric, "f32_conv3x3s1p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kConv3x3s2, Isa::kNeon, "f32_conv3x3s2p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
-    {OpKind::kConv3x3s2, Isa::kAvx512, "f32_conv3x3s2p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
-    {OpKind::kConv3x3s2, Isa::kGeneric, "f32_conv3x3s2p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
+    {OpKind::kConv3x3s2, Isa::kNeon, "f32_conv3x3s2p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
+    {OpKind::kConv3x3s2, Isa::kAvx512, "f32_conv3x3s2p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
+    {OpKind::kConv3x3s2, Isa::kGeneric, "f32_conv3x3s2p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kConv1x1, Isa::kNeon, "f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannels, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
-    {OpKind::kConv1x1, Isa::kAvx512, "f32_conv1x1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannels, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
-    {OpKind::kConv1x1, Isa::kGeneric, "f32_conv1x1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannels, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
+    {OpKind::kConv1x1, Isa::kNeon, "f32_conv1x1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
+    {OpKind::kConv1x1, Isa::kAvx512, "f32_conv1x1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
+    {OpKind::kConv1x1, Isa::kGeneric, "f32_conv1x1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kLinear, Isa::kNeon, "f32_linear__neon_8x8", WeightLayout::kOutputBlocked8, 8, 8, SplitRule::kNone, 1, kNeonHeader, nullptr, nullptr},
     {OpKind::kLinear, Isa::kGeneric, "f32_linear__generic", WeightLayout::kTransposed, 1, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kSoftmaxHeatmap8, Isa::kNeon, "f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw, 0, 4, SplitRule::kNone, 1, kNeonHeader, nullptr, nullptr},
-    {OpKind::kSoftmaxHeatmap8, Isa::kGeneric, "f32_softmax_heatmap8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kSoftmaxHeatmap8, Isa::kNeon, "f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw, 0, 4, SplitRule::kCellRows, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kSoftmaxHeatmap8, Isa::kGeneric, "f32_softmax_heatmap8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kResizeBilinear, Isa::kNeon, "f32_resize_bilinear__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kChannels, 1, kNeonHeader, nullptr, nullptr},
     {OpKind::kResizeBilinear, Isa::kGeneric, "f32_resize_bilinear__generic", WeightLayout::kOihw, 0, 1, SplitRule::kChannels, 1, kGenericHeader, nullptr, nullptr},
@@ -88,12 +87,12 @@ const KernelConfig kKernelConfigs[] = {
     {OpKind::kResizeBilinearScaled, Isa::kGeneric, "f32_resize_bilinear_scaled__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kU8ToF32, Isa::kGeneric, "u8_to_f32__generic", WeightLayout::kOihw, 0, 1, SplitRule::kRows, 1, kGenericHeader, nullptr, nullptr},
-    {OpKind::kInstanceNorm, Isa::kGeneric, "f32_instance_norm__generic", WeightLayout::kOihw, 0, 1, SplitRule::kChannels, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kInstanceNorm, Isa::kGeneric, "f32_instance_norm__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneBlocksOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kAvgPool4, Isa::kGeneric, "f32_avgpool4x4s4__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kAdd, Isa::kGeneric, "f32_add__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
     {OpKind::kSigmoid, Isa::kGeneric, "f32_sigmoid__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
-    {OpKind::kSpaceToDepth8, Isa::kGeneric, "f32_space_to_depth8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
-    {OpKind::kL2NormChannels, Isa::kGeneric, "f32_l2norm_channels__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kSpaceToDepth8, Isa::kGeneric, "f32_space_to_depth8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kL2NormChannels, Isa::kGeneric, "f32_l2norm_channels__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPixels, kPixelGrain, kGenericHeader, nullptr, nullptr},
 };
 const size_t kKernelConfigCount = std::size(kKernelConfigs);
 

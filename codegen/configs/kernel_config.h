@@ -43,11 +43,22 @@ enum class SplitRule {
   // Output channels in at most kScratchSlots ranges (grain rounded up to make it so): kernels with
   // arena scratch, one slot per range (range b's slot is b / grain, whatever the thread count).
   kOutChannelsPerScratchSlot,
+  // Kernels that take a row (pixel) range of the whole tensors as arguments:
+  kOutChannelsOrRows,     // convolutions: output channels, or output rows (1x1: pixels) where that
+                          // balances better (codegen/emit/op_split.h, conv_split_work)
+  kCellRows,              // rows of the 8x8-cell grid (space_to_depth8's output, softmax_heatmap8's input)
+  kPixels,                // pixels of every channel (l2norm over channels)
+  kPlaneBlocksOrChannels, // instance norm: one plane in passes over fixed pixel blocks, else channels
 };
 
 // Scratch slots of a kOutChannelsPerScratchSlot op: the most threads that run it at once (four
 // Cortex-A53 cores); a larger pool leaves its other threads idle at that op.
 constexpr int kScratchSlots = 4;
+
+// Pixels per range of a pixel split (a 1x1 convolution's, l2norm's, the normalisation pass of an
+// instance norm): a multiple of both main conv tiles (NEON 12, AVX-512 32 pixels) and of 16 floats
+// (a cache line), so only the last range has tile tails.
+constexpr int kPixelGrain = 96;
 
 // What a row may depend on: the layer's channel counts (0 for weightless ops).
 struct LayerChannels {

@@ -35,6 +35,9 @@ std::string dims(const Buffer& b) {
 // The layer ("block1.0") or, for weightless ops, the output buffer's name.
 std::string op_label(const Graph& g, const Op& op) { return op.layer.empty() ? g.buffers[op.output].name : op.layer; }
 
+// F.instance_norm's default eps, as XFeat's input normalisation uses it.
+constexpr char kInstanceNormEps[] = "1e-5f";
+
 // One op's kernel call. With a split, the call covers the range [b, e) of the split dimension
 // (the variables of the parallel_for lambda around it): counts become `e - b` and each pointer
 // advances by b times its stride along that dimension.
@@ -56,6 +59,8 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
       throw CodegenError("op offset overflows int: " + op_label(g, op));
     return stride == 1 ? std::string(" + b") : " + b * " + std::to_string(stride);
   };
+  // The kernel's own range arguments (kernels that take one): [b, e), or all of `full`.
+  auto range = [&](long long full) { return split.split() ? std::string("b, e") : "0, " + std::to_string(full); };
   const std::string clamp = op.relu ? "0.0f, kNoMax" : "-kNoMax, kNoMax";
   // The kernel for this op on the target ISA (kernel_selection.h); its weights were packed for it.
   const KernelConfig& kernel = select_kernel(g, op, weights.isa);
@@ -86,20 +91,31 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
     }
     case OpKind::kInstanceNorm:  // channels
       s << fn << count(in->c) << ", " << in->h * in->w << ", " << i0
-        << off(in->h * in->w) << ", " << o << off(in->h * in->w) << ", 1e-5f);";
+        << off(in->h * in->w) << ", " << o << off(in->h * in->w) << ", " << kInstanceNormEps << ");";
       break;
     case OpKind::kConv3x3s1:
-    case OpKind::kConv3x3s2:  // output channels
-      s << fn << in->c
-        << ", " << in->h << ", " << in->w << ", " << i0 << ", " << count(out.c) << ", " << wptr(false)
-        << off(in->c * kernels::packed_taps(kernel.layout, 9)) << ", " << wptr(true) << off(1) << ", " << o
-        << off(out.h * out.w) << ", " << clamp << scratch << ");";
+    case OpKind::kConv3x3s2:
+    case OpKind::kConv1x1: {
+      // Output channels: a sub-call on channels [b, e), all rows (pixels). Rows (pixels): every
+      // channel, the kernel's range [b, e) of the whole tensors. Kernels with arena scratch
+      // (Winograd) take no row range: their rule splits them by output channels only.
+      const bool by_channels = split.dim == SplitDim::kOutChannels;
+      if (kernel.scratch_floats && split.split() && !by_channels)
+        throw CodegenError("a kernel with scratch splits by output channels only: " + op_label(g, op));
+      const auto channel_off = [&](long long stride) { return by_channels ? off(stride) : std::string(); };
+      const int taps = kernels::packed_taps(kernel.layout, op.kind == OpKind::kConv1x1 ? 1 : 9);
+      const int extent = op.kind == OpKind::kConv1x1 ? out.h * out.w : out.h;
+      const std::string rows = by_channels ? "0, " + std::to_string(extent) : range(extent);
+      s << fn << in->c << ", ";
+      if (op.kind == OpKind::kConv1x1)
+        s << in->h * in->w;
+      else
+        s << in->h << ", " << in->w;
+      s << ", " << i0 << ", " << (by_channels ? count(out.c) : std::to_string(out.c)) << ", " << wptr(false)
+        << channel_off(in->c * taps) << ", " << wptr(true) << channel_off(1) << ", " << o
+        << channel_off(out.h * out.w) << ", " << clamp << (kernel.scratch_floats ? scratch : ", " + rows) << ");";
       break;
-    case OpKind::kConv1x1:  // output channels
-      s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << count(out.c)
-        << ", " << wptr(false) << off(in->c) << ", " << wptr(true) << off(1) << ", " << o << off(out.h * out.w)
-        << ", " << clamp << ");";
-      break;
+    }
     case OpKind::kAvgPool4:
       if (split.dim == SplitDim::kRows)  // one plane: output rows [b, e) read input rows [4b, 4e)
         s << fn << "1, (e - b) * 4, " << in->w << ", " << i0 << off(4 * in->w)
@@ -117,14 +133,14 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
       s << fn << count(out.c * static_cast<long long>(out.h) * out.w)
         << (split.split() ? "" : "u") << ", " << i0 << off(1) << ", " << o << off(1) << ");";
       break;
-    case OpKind::kSpaceToDepth8:
-      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ");";
+    case OpKind::kSpaceToDepth8:  // cell rows
+      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ", " << range(out.h) << ");";
       break;
-    case OpKind::kSoftmaxHeatmap8:
-      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ");";
+    case OpKind::kSoftmaxHeatmap8:  // cell rows
+      s << fn << in->h << ", " << in->w << ", " << i0 << ", " << o << ", " << range(in->h) << ");";
       break;
-    case OpKind::kL2NormChannels:
-      s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << o
+    case OpKind::kL2NormChannels:  // pixels
+      s << fn << in->c << ", " << in->h * in->w << ", " << i0 << ", " << o << ", " << range(in->h * in->w)
         << ");";
       break;
     case OpKind::kLinear:
@@ -133,10 +149,46 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
   return s.str();
 }
 
+// "f32_instance_norm_partials__generic" out of "f32_instance_norm__generic" and "partials": one
+// pass of the selected kernel (kernels.h).
+std::string kernel_pass(const std::string& function, const std::string& pass) {
+  const size_t isa = function.find("__");
+  if (isa == std::string::npos) throw CodegenError("kernel without an ISA suffix: " + function);
+  return function.substr(0, isa) + "_" + pass + function.substr(isa);
+}
+
+// A 1-channel instance norm shared by the pool (SplitDim::kBlocks): block sums, mean, block sums
+// of squares, inverse deviation, then the normalisation by pixel ranges (kernels.h). The partial
+// sums live on the stack, one double per block.
+std::string emit_instance_norm_passes(const Graph& g, const Op& op, const PackedWeights& weights,
+                                      const OpSplit& split) {
+  const Buffer& in = g.buffers[op.inputs[0]];
+  const std::string fn = "kernels::" + std::string(select_kernel(g, op, weights.isa).function);
+  const std::string pixels = std::to_string(in.h * in.w);
+  const std::string blocks = std::to_string(split.n);
+  const std::string i0 = buf_expr(g, op.inputs[0]);
+  std::ostringstream s;
+  s << "{  // blocks, then pixels\n"
+    << "    double partials[" << blocks << "];\n"
+    << "    auto sums = [&](const double* mean) {\n"
+    << "      pool.parallel_for(" << blocks << ", 1, [&](int b, int e) { " << kernel_pass(fn, "partials") << "("
+    << pixels << ", " << i0 << ", mean, b, e, partials + b); });\n"
+    << "      return kernels::instance_norm_total(" << blocks << ", partials);\n"
+    << "    };\n"
+    << "    const double mean = sums(nullptr) / " << pixels << ";\n"
+    << "    const double inv_std = kernels::instance_norm_inv_std(sums(&mean), " << pixels << ", "
+    << kInstanceNormEps << ");\n"
+    << "    pool.parallel_for(" << pixels << ", " << kPixelGrain << ", [&](int b, int e) { "
+    << kernel_pass(fn, "apply") << "(" << i0 << ", mean, inv_std, " << buf_expr(g, op.output) << ", b, e); });\n"
+    << "  }";
+  return s.str();
+}
+
 // The statement run() executes for one op: the call, or a parallel_for over its split.
 std::string emit_parallel_statement(const Graph& g, const Op& op, const PackedWeights& weights) {
   const OpSplit split = choose_split(g, op, select_kernel(g, op, weights.isa));
   if (!split.split()) return emit_op(g, op, weights);
+  if (split.dim == SplitDim::kBlocks) return emit_instance_norm_passes(g, op, weights, split);
   return "pool.parallel_for(" + std::to_string(split.n) + ", " + std::to_string(split.grain) +
          ", [&](int b, int e) {  // " + split_dim_name(split.dim) + "\n    " + emit_op(g, op, weights, split) +
          "\n  });";
