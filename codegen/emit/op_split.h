@@ -1,10 +1,17 @@
 // How the generated code shares one op among the threads of the runtime's ThreadPool: which
-// dimension is cut into contiguous ranges, and at what granularity. The emitter turns a split op
+// dimension is cut into contiguous ranges, and at what granularity, by the split rule and grain of
+// the op's kernel configuration (codegen/configs/kernel_config.h). Convolutions are cut by output
+// channels or by output rows (1x1: pixels), whichever balances kSplitThreads threads better
+// (conv_split_work): a channel range reads (and the 3x3 kernels pack) the whole input, a row range
+// only its rows and their halo, so rows also avoid repeating the packing on every thread. Kernels
+// that take a row (pixel) range get it as arguments on the whole tensors; the others get offset
+// pointers. The emitter turns a split op
 // into `pool.parallel_for(n, grain, [&](int b, int e) { kernel(range [b, e)); })`, a sub-call of
 // the same kernel with offset pointers, so every element is computed by the same code whatever
 // the thread count: results are bit-identical at 1, 2, 3 or 4 threads.
 #pragma once
 
+#include "codegen/configs/kernel_config.h"
 #include "codegen/graph/graph.h"
 
 namespace xfeat::codegen {
@@ -13,8 +20,12 @@ enum class SplitDim {
   kNone,         // one call on the calling thread (ops whose kernels take no sub-range)
   kOutChannels,  // convolutions: a range of output channels, weights and bias offset with it
   kChannels,     // per-channel ops (resize, instance norm, pooling of several channels)
-  kRows,         // output rows of a single plane (the frame conversion, pooling of one channel)
+  kRows,         // output rows: of a single plane (the frame conversion, pooling of one channel), or
+                 // of every channel (3x3 convolutions, whose kernels take a row range)
+  kPixels,       // pixels of every channel (1x1 convolutions, whose kernels take a pixel range)
   kElements,     // elementwise ops over the flat tensor
+  kBlocks,       // a 1-channel instance norm: its sums over fixed blocks of pixels, then its pixels
+                 // (kernels.h, f32_instance_norm_partials__generic)
 };
 
 struct OpSplit {
@@ -24,17 +35,23 @@ struct OpSplit {
   bool split() const { return dim != SplitDim::kNone; }
 };
 
-// Output channels per range of a convolution: a multiple of every conv kernel's output-channel
-// block (generic: 4, runtime/kernels/generic/f32_conv*.cc; NEON: the 8 of
-// WeightLayout::kOutputBlocked8, runtime/kernels/weight_layout.h). A range then starts on a block
-// boundary, so its weights and bias are the packed arrays offset by begin * (in_c * taps) and
-// begin, in either layout, and each channel's tile is the one a single call would use.
-constexpr int kConvChannelGrain = 8;
-// Elements per range of elementwise ops: 16 floats, a 64-byte cache line (no two threads write
-// one line) and a multiple of every vector width, so no range but the last has a tail.
-constexpr int kElementGrain = 16;
+// The thread count a convolution's split is chosen for (the four cores of a Cortex-A53 board):
+// whichever of output channels and output rows (pixels) leaves the busiest of these threads the
+// least work. Any thread count gives the same bits; this only sets what balances best.
+constexpr int kSplitThreads = 4;
 
-OpSplit choose_split(const Graph& g, const Op& op);
-const char* split_dim_name(SplitDim dim);  // "out_channels", "channels", "rows", "elements", "none"
+// The split of `op` run by `kernel` (its row of the table: select_kernel).
+OpSplit choose_split(const Graph& g, const Op& op, const KernelConfig& kernel);
+
+// A convolution's work on the busiest of kSplitThreads threads, in multiply-adds (the panel
+// packing of 3x3 kernels counted as one per copied float), split by output channels (ranges of
+// `channel_grain`) or by output rows (1x1: pixels). SplitRule::kOutChannelsOrRows takes the
+// smaller; ties go to channels.
+struct ConvSplitWork {
+  double by_channels = 0, by_rows = 0;
+};
+ConvSplitWork conv_split_work(const Graph& g, const Op& op, int channel_grain);
+// "out_channels", "channels", "rows", "pixels", "elements", "blocks", "none"
+const char* split_dim_name(SplitDim dim);
 
 }  // namespace xfeat::codegen

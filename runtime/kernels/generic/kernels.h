@@ -16,15 +16,30 @@ namespace xfeat::kernels {
 // 3x3 convolution, zero padding 1. weights OIHW [out_c][in_c][3][3], bias [out_c]. out must not
 // overlap in (convolutions accumulate in out).
 // s1: out is out_c x h x w.  s2: out is out_c x ((h+1)/2) x ((w+1)/2).
+// Only output rows [row_begin, row_end) of every channel are written (0, out_h: all of them): in
+// and out are the whole tensors, so a row range reads its halo rows and the image border is
+// padding. Every output element is computed the same way whatever the range (the graph's row
+// splits, op_split.h, stay bit-identical).
 void f32_conv3x3s1p1__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                              const float* bias, float* out, float out_min, float out_max);
+                              const float* bias, float* out, float out_min, float out_max, int row_begin,
+                              int row_end);
 void f32_conv3x3s2p1__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                              const float* bias, float* out, float out_min, float out_max);
+                              const float* bias, float* out, float out_min, float out_max, int row_begin,
+                              int row_end);
+
+// 3x3 stride-1 convolution by Winograd F(4x4, 3x3) (runtime/kernels/winograd_f4x4_3x3.h: the
+// error bound against the direct convolution), the same contract as f32_conv3x3s1p1__generic but
+// weights packed WeightLayout::kWinograd4x4Blocked8 and `scratch` of winograd::scratch_floats(in_c)
+// floats, owned by the caller (the arena) and not shared with a concurrent call.
+void f32_conv3x3s1p1_wino4x4__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+                                      const float* bias, float* out, float out_min, float out_max, float* scratch);
 
 // 1x1 convolution over `pixels` = h*w positions. weights [out_c][in_c], bias [out_c]. out must not
-// overlap in.
+// overlap in. Only pixels [pixel_begin, pixel_end) of every channel are written (0, pixels: all);
+// channels stay `pixels` floats apart.
 void f32_conv1x1__generic(int in_c, int pixels, const float* in, int out_c, const float* weights,
-                          const float* bias, float* out, float out_min, float out_max);
+                          const float* bias, float* out, float out_min, float out_max, int pixel_begin,
+                          int pixel_end);
 
 // Non-overlapping 4x4 average pool (kernel 4, stride 4): out is c x h/4 x w/4.
 void f32_avgpool4x4s4__generic(int c, int h, int w, const float* in, float* out);
@@ -49,6 +64,27 @@ void u8_to_f32__generic(int h, int w, const uint8_t* in, int stride_bytes, float
 // out may alias in.
 void f32_instance_norm__generic(int c, int pixels, const float* in, float* out, float eps);
 
+// The same for one plane in passes that threads can share, as the graph splits a 1-channel
+// instance norm (f32_instance_norm__generic is these passes in one call, so the bits agree):
+//   1. f32_instance_norm_partials over blocks [0, B): partials[b] = sum of block b's x (a call on
+//      blocks [b0, b1) writes partials[0 .. b1 - b0));
+//   2. mean = instance_norm_total(B, partials) / pixels;
+//   3. f32_instance_norm_partials with &mean: partials[b] = sum of block b's (x - mean)^2;
+//   4. inv_std = instance_norm_inv_std(instance_norm_total(B, partials), pixels, eps);
+//   5. f32_instance_norm_apply over pixel ranges covering [0, pixels).
+// Blocks are kInstanceNormBlock pixels (B = instance_norm_blocks(pixels)), fixed whatever the
+// split, and every sum is in double, in ascending pixel (block) order.
+constexpr int kInstanceNormBlock = 1024;
+inline int instance_norm_blocks(int pixels) { return (pixels + kInstanceNormBlock - 1) / kInstanceNormBlock; }
+void f32_instance_norm_partials__generic(int pixels, const float* in, const double* mean, int block_begin,
+                                         int block_end, double* partials);
+double instance_norm_total(int blocks, const double* partials);
+double instance_norm_inv_std(double squares, int pixels, float eps);
+// out[p] = (in[p] - mean) * inv_std in double, rounded once, for p in [pixel_begin, pixel_end);
+// out may alias in.
+void f32_instance_norm_apply__generic(const float* in, double mean, double inv_std, float* out, int pixel_begin,
+                                      int pixel_end);
+
 // out = a + b, n elements; out may alias a or b.
 void f32_add__generic(size_t n, const float* a, const float* b, float* out);
 
@@ -56,16 +92,18 @@ void f32_add__generic(size_t n, const float* a, const float* b, float* out);
 void f32_sigmoid__generic(size_t n, const float* in, float* out);
 
 // Unfold 8x8 cells into channels: out[ky*8+kx][y][x] = in[y*8+ky][x*8+kx]; in is h x w (one
-// channel, h and w multiples of 8), out is 64 x h/8 x w/8.
-void f32_space_to_depth8__generic(int h, int w, const float* in, float* out);
+// channel, h and w multiples of 8), out is 64 x h/8 x w/8. Cell rows [row_begin, row_end) of out
+// only (0, h/8: all), of the whole tensors.
+void f32_space_to_depth8__generic(int h, int w, const float* in, float* out, int row_begin, int row_end);
 
 // Keypoint heatmap: softmax over the 65 logit channels at each cell, dustbin (channel 64) dropped,
 // each cell's 64 probabilities laid out as its 8x8 pixels. logits 65 x h x w, heat (8h) x (8w).
-void f32_softmax_heatmap8__generic(int h, int w, const float* logits, float* heat);
+// Cell rows [row_begin, row_end) only (0, h: all), of the whole tensors.
+void f32_softmax_heatmap8__generic(int h, int w, const float* logits, float* heat, int row_begin, int row_end);
 
 // Divide each pixel's c-vector by max(||v||2, 1e-12) (torch.nn.functional.normalize, dim=1).
-// in and out are c x pixels; out may alias in.
-void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out);
+// in and out are c x pixels; out may alias in. Pixels [pixel_begin, pixel_end) only (0, pixels: all).
+void f32_l2norm_channels__generic(int c, int pixels, const float* in, float* out, int pixel_begin, int pixel_end);
 
 // Fully connected layer on a batch: out[r][o] = clamp(bias[o] + sum_i in[r][i] * W[o][i]), sums in
 // ascending i. weights_t is W transposed, in_dim x out_dim (weights_t[i * out_dim + o] = W[o][i]);
