@@ -1,3 +1,3 @@
 # `xfeat bench`: timing as numbers, linked into the CLI.
-add_library(xfeat_bench STATIC bench_command.cc star_bench.cc)
+add_library(xfeat_bench STATIC bench_command.cc match_bench.cc star_bench.cc)
 target_link_libraries(xfeat_bench PUBLIC xfeat_cli_support xfeat_runtime xfeat_star xfeat_model)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/bench_frames.h"
+#include "bench/match_bench.h"
 #include "bench/star_bench.h"
 #include "cli/command_line.h"
 #include "cli/commands.h"
@@ -25,7 +26,7 @@ namespace {
 
 constexpr char kHelp[] =
     "usage: xfeat bench [--size WxH] [--threads N] [--frames N] [--warmup N] [--image FILE]\n"
-    "                   [--extract-only] [--star] [--json]\n"
+    "                   [--extract-only | --match-only | --star] [--json]\n"
     "\n"
     "Times this build on this machine, as numbers (medians, never pass/fail):\n"
     "  extraction  the extractor (network and keypoint selection) on one frame, N times: median and\n"
@@ -44,6 +45,9 @@ constexpr char kHelp[] =
     "  --extract-only only the extraction part: each frame's work is one extract() (post-processing\n"
     "                 included) and nothing else, e.g. to count one extraction's instructions as the\n"
     "                 difference of --frames 2 and --frames 1 runs with --warmup 0\n"
+    "  --match-only   only the global MNN matcher: the frame and its partner (golden/tum_05.pgm for the\n"
+    "                 default frame, else the frame shifted a few pixels) are extracted once, then each\n"
+    "                 frame's work is one MnnMatcher::match() of their keypoints on --threads threads\n"
     "  --json         one JSON object on stdout instead of text\n"
     "  --star         XFeat* instead: time per frame pair (N pairs), the default frame paired with\n"
     "                 golden/tum_05.pgm, an --image with a copy of itself shifted by a few pixels\n";
@@ -138,7 +142,7 @@ int bench_command(int argc, char** argv) {
   CommandLine cl;
   Status s = cl.parse(argc, argv, {{"--frames", true}, {"--warmup", true}, {"--image", true}, {"--json", false},
                                    {"--star", false}, {"--size", true}, {"--threads", true},
-                                   {"--extract-only", false}, {"--help", false}});
+                                   {"--extract-only", false}, {"--match-only", false}, {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -161,8 +165,8 @@ int bench_command(int argc, char** argv) {
                         "XFEAT_FRAME_SIZE (rebuild with -DXFEAT_FRAME_SIZE=%dx%d to bench %dx%d)",
                         graph.frame_w, graph.frame_h, w, h, w, h);
   }
-  if (s && cl.has("--star") && cl.has("--extract-only"))
-    s = Status::error("--star and --extract-only do not combine");
+  if (s && int(cl.has("--star")) + int(cl.has("--extract-only")) + int(cl.has("--match-only")) > 1)
+    s = Status::error("--star, --extract-only and --match-only do not combine");
   if (!s) return fail("bench", s);
 
   ExtractorOptions options;
@@ -179,15 +183,14 @@ int bench_command(int argc, char** argv) {
     if (!s) return fail("bench", s);
   }
 
-  if (cl.has("--star")) {
-    // The default frame's golden partner when that frame is the golden tum_00.
-    const std::string golden_suffix = "/golden/tum_00.pgm";
-    std::string partner;
-    if (cl.get("--image").empty() && source.size() > golden_suffix.size() &&
-        source.compare(source.size() - golden_suffix.size(), golden_suffix.size(), golden_suffix) == 0)
-      partner = source.substr(0, source.size() - golden_suffix.size()) + "/golden/tum_05.pgm";
-    return star_bench(img, source, partner, frames, warmup, cl.has("--json"));
-  }
+  // The default frame's golden partner when that frame is the golden tum_00.
+  const std::string golden_suffix = "/golden/tum_00.pgm";
+  std::string partner;
+  if (cl.get("--image").empty() && source.size() > golden_suffix.size() &&
+      source.compare(source.size() - golden_suffix.size(), golden_suffix.size(), golden_suffix) == 0)
+    partner = source.substr(0, source.size() - golden_suffix.size()) + "/golden/tum_05.pgm";
+  if (cl.has("--star")) return star_bench(img, source, partner, frames, warmup, cl.has("--json"));
+  if (cl.has("--match-only")) return match_bench(extractor, img, source, partner, frames, warmup, cl.has("--json"));
 
   const GraphDesc& g = extractor.graph();
   const bool extract_only = cl.has("--extract-only");

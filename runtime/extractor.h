@@ -46,6 +46,8 @@ class Extractor {
   size_t arena_bytes() const { return graph_.arena_bytes; }
   size_t scratch_bytes() const { return selector_.scratch_bytes(); }
   int threads() const { return pool_.threads(); }
+  // The threads the graph runs on, e.g. for the matcher between two extractions.
+  ThreadPool& pool() { return pool_; }
 
   // Profiling: per-op callbacks for every following extract() (nullptr: off, the default). The
   // hooks must outlive their use; graph().ops describes the ops they are called for.

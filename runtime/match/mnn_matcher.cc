@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <limits>
 
-#include "runtime/match/f32_similarity_tile.h"
+#include "runtime/match/f32_similarity_argmax_tile.h"
 #if XFEAT_MATCH_NEON
 #include "runtime/match/arm/f32_similarity_tile_neon.h"
 #elif XFEAT_MATCH_AVX512
@@ -14,55 +14,53 @@
 namespace xfeat {
 namespace {
 
-// 64 x 64 tiles: one tile of d0 rows, one of transposed d1 and the similarities are 16 KiB each,
-// so a tile's working set stays in a Cortex-A53/A7 L1/L2.
-constexpr int kRowTile = 64;
-constexpr int kColTile = 64;
+// Each part's rows meet d1 one band of kColTile columns at a time: a band of transposed d1 is
+// 32 KiB, so it stays in a Cortex-A53/A7 L1/L2 while the part's rows stream past it.
+constexpr int kColTile = 128;
+// Row ranges are multiples of the kernels' register rows; columns are padded to their width.
+constexpr int kRowGrain = 8;
+constexpr int kColumnPadding = 8;
+constexpr float kLowest = -std::numeric_limits<float>::infinity();
 
 // The tile kernel, fixed at compile time: NEON in aarch64 builds, AVX-512 in x86-64 builds with
 // XFEAT_ISA=avx512 (runtime/match/CMakeLists.txt), the generic specification elsewhere.
 #if XFEAT_MATCH_NEON
-constexpr auto kSimilarityTile = f32_similarity_tile__neon_4x16;
+constexpr auto kArgmaxTile = f32_similarity_argmax_tile__neon_8x8;
 #elif XFEAT_MATCH_AVX512
-constexpr auto kSimilarityTile = f32_similarity_tile__avx512f_8x32;
+constexpr auto kArgmaxTile = f32_similarity_argmax_tile__avx512f_8x32;
 #else
-constexpr auto kSimilarityTile = f32_similarity_tile__generic;
+constexpr auto kArgmaxTile = f32_similarity_argmax_tile__generic;
 #endif
+
+int round_up(int n, int m) { return (n + m - 1) / m * m; }
 
 }  // namespace
 
-MnnMatcher::MnnMatcher(int capacity)
+MnnMatcher::MnnMatcher(int capacity, ThreadPool* pool)
     : capacity_(std::max(capacity, 0)),
-      d1_t_(static_cast<size_t>(kDescriptorDim) * capacity_),
-      tile_(static_cast<size_t>(kRowTile) * kColTile),
+      stride_(round_up(capacity_, kColumnPadding)),
+      pool_(pool),
+      parts_(pool ? pool->threads() : 1),
+      d1_t_(static_cast<size_t>(kDescriptorDim) * stride_),
       row_best_(capacity_),
       row_arg_(capacity_),
-      col_best_(capacity_),
-      col_arg_(capacity_) {}
+      col_best_(static_cast<size_t>(parts_) * stride_),
+      col_arg_(static_cast<size_t>(parts_) * stride_) {}
 
-// Rows and columns are both visited in ascending index (row tiles outer, column tiles inner,
-// each tile in order), so a strict `>` keeps the first maximum, as torch.argmax does.
-void MnnMatcher::reduce_tile(int row0, int rows, int col0, int cols) {
-  float* __restrict col_best = col_best_.data() + col0;
-  int32_t* __restrict col_arg = col_arg_.data() + col0;
-  for (int r = 0; r < rows; ++r) {
-    const float* __restrict sim = tile_.data() + static_cast<size_t>(r) * kColTile;
-    float best = row_best_[row0 + r];
-    int32_t arg = row_arg_[row0 + r];
-    for (int c = 0; c < cols; ++c) {
-      if (sim[c] > best) {
-        best = sim[c];
-        arg = col0 + c;
-      }
-    }
-    row_best_[row0 + r] = best;
-    row_arg_[row0 + r] = arg;
-    const int32_t i = row0 + r;
-    for (int c = 0; c < cols; ++c) {  // branch-free select: vectorises
-      const bool greater = sim[c] > col_best[c];
-      col_best[c] = greater ? sim[c] : col_best[c];
-      col_arg[c] = greater ? i : col_arg[c];
-    }
+// Rows and columns are both visited in ascending index within a part (bands in order, the
+// kernel's own order inside a band), so a strict `>` keeps the first maximum, as torch.argmax does.
+void MnnMatcher::match_rows(int part, int begin, int end) {
+  float* col_best = col_best_.data() + static_cast<size_t>(part) * stride_;
+  int32_t* col_arg = col_arg_.data() + static_cast<size_t>(part) * stride_;
+  std::fill_n(col_best, round_up(n1_, kColumnPadding), kLowest);
+  std::fill_n(col_arg, round_up(n1_, kColumnPadding), 0);
+  if (begin >= end) return;
+  std::fill(row_best_.begin() + begin, row_best_.begin() + end, kLowest);
+  std::fill(row_arg_.begin() + begin, row_arg_.begin() + end, 0);
+  for (int col0 = 0; col0 < n1_; col0 += kColTile) {
+    const SimilarityMaxima m{row_best_.data() + begin, row_arg_.data() + begin, col_best + col0, col_arg + col0};
+    kArgmaxTile(d0_ + static_cast<size_t>(begin) * kDescriptorDim, end - begin, begin, d1_t_.data() + col0, stride_,
+                std::min(kColTile, n1_ - col0), col0, m);
   }
 }
 
@@ -82,21 +80,32 @@ Status MnnMatcher::match(const float* d0, int n0, const float* d1, int n1, Match
 
   for (int j = 0; j < n1; ++j) {
     const float* src = d1 + static_cast<size_t>(j) * kDescriptorDim;
-    for (int k = 0; k < kDescriptorDim; ++k) d1_t_[static_cast<size_t>(k) * capacity_ + j] = src[k];
+    for (int k = 0; k < kDescriptorDim; ++k) d1_t_[static_cast<size_t>(k) * stride_ + j] = src[k];
   }
-  constexpr float kLowest = -std::numeric_limits<float>::infinity();
-  std::fill_n(row_best_.begin(), n0, kLowest);
-  std::fill_n(row_arg_.begin(), n0, 0);
-  std::fill_n(col_best_.begin(), n1, kLowest);
-  std::fill_n(col_arg_.begin(), n1, 0);
+  d0_ = d0;
+  n1_ = n1;
+  const auto part_rows = [&](int first, int last) {
+    for (int p = first; p < last; ++p) {
+      int begin = 0, end = 0;
+      ThreadPool::chunk(n0, kRowGrain, parts_, p, &begin, &end);
+      match_rows(p, begin, end);
+    }
+  };
+  if (pool_ != nullptr && parts_ > 1)
+    pool_->parallel_for(parts_, 1, part_rows);
+  else
+    part_rows(0, parts_);
 
-  for (int row0 = 0; row0 < n0; row0 += kRowTile) {
-    const int rows = std::min(kRowTile, n0 - row0);
-    for (int col0 = 0; col0 < n1; col0 += kColTile) {
-      const int cols = std::min(kColTile, n1 - col0);
-      kSimilarityTile(d0 + static_cast<size_t>(row0) * kDescriptorDim, rows, d1_t_.data() + col0, capacity_, cols,
-                      tile_.data(), kColTile);
-      reduce_tile(row0, rows, col0, cols);
+  // Part 0 takes each column's best from the later parts (higher rows) only when strictly greater.
+  float* col_best = col_best_.data();
+  int32_t* col_arg = col_arg_.data();
+  for (int p = 1; p < parts_; ++p) {
+    const float* best = col_best_.data() + static_cast<size_t>(p) * stride_;
+    const int32_t* arg = col_arg_.data() + static_cast<size_t>(p) * stride_;
+    for (int j = 0; j < n1; ++j) {
+      const bool greater = best[j] > col_best[j];
+      col_best[j] = greater ? best[j] : col_best[j];
+      col_arg[j] = greater ? arg[j] : col_arg[j];
     }
   }
 
@@ -104,7 +113,7 @@ Status MnnMatcher::match(const float* d0, int n0, const float* d1, int n1, Match
   int count = 0;
   for (int i = 0; i < n0; ++i) {
     const int32_t j = row_arg_[i];
-    if (col_arg_[j] != i) continue;
+    if (col_arg[j] != i) continue;
     if (thresholded && !(row_best_[i] > min_cossim)) continue;
     out->pairs[count++] = Match{i, j, row_best_[i]};
   }

@@ -1,6 +1,7 @@
 // MnnMatcher semantics on hand-made descriptors: the blocked computation against a plain full
 // matrix, min_cossim (strictly greater, ignored when <= 0), first index on ties (also across
-// tile boundaries), empty and single-descriptor inputs, and argument errors.
+// tile boundaries), empty and single-descriptor inputs, argument errors, and the same matches at
+// every thread count.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -208,6 +209,45 @@ TEST(MnnMatcher, RejectsInputsBeyondCapacity) {
   EXPECT_FALSE(matcher.match(d.data(), 4, d.data(), 4, &small).is_ok());
   EXPECT_FALSE(matcher.match(d.data(), 4, d.data(), 4, nullptr).is_ok());
   EXPECT_TRUE(matcher.match(d.data(), 2, d.data(), 8, &small).is_ok());  // at most min(n0, n1) pairs
+}
+
+// Rows split over a pool: the same matches, bit for bit, at every thread count, with ties
+// across the parts' row boundaries (identical rows far apart) and columns (identical columns).
+TEST(MnnMatcher, SameMatchesAtEveryThreadCount) {
+  const int n0 = 301, n1 = 277;
+  std::vector<float> d0 = testing::random_unit_descriptors(n0, 5), d1 = testing::random_unit_descriptors(n1, 6);
+  for (int i = 0; i < n0 / 2; ++i)
+    for (int k = 0; k < kDescriptorDim; ++k) d1[(i % n1) * kDescriptorDim + k] = 0.8f * d0[i * kDescriptorDim + k] + 0.2f * d1[(i % n1) * kDescriptorDim + k];
+  for (int k = 0; k < kDescriptorDim; ++k) {
+    d0[290 * kDescriptorDim + k] = d0[3 * kDescriptorDim + k];    // rows 3 and 290: one part and the last
+    d0[150 * kDescriptorDim + k] = d0[149 * kDescriptorDim + k];
+    d1[270 * kDescriptorDim + k] = d1[3 * kDescriptorDim + k];    // columns 3 and 270
+  }
+  MnnMatcher single(kCapacity);
+  Matches expected(kCapacity);
+  ASSERT_TRUE(single.match(d0.data(), n0, d1.data(), n1, &expected).is_ok());
+  ASSERT_GT(expected.count, 50);
+  const std::vector<Match> naive = naive_mnn(d0, n0, d1, n1, MnnMatcher::kNoMinCossim);
+  ASSERT_EQ(expected.count, static_cast<int>(naive.size()));
+  for (int threads : {1, 2, 3, 4, 7}) {
+    ThreadPool pool(threads);
+    MnnMatcher matcher(kCapacity, &pool);
+    Matches out(kCapacity);
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      ASSERT_TRUE(matcher.match(d0.data(), n0, d1.data(), n1, &out).is_ok());
+      ASSERT_EQ(out.count, expected.count) << threads << " threads";
+      for (int k = 0; k < out.count; ++k) {
+        EXPECT_EQ(out.pairs[k].i0, expected.pairs[k].i0) << threads << " threads, match " << k;
+        EXPECT_EQ(out.pairs[k].i1, expected.pairs[k].i1) << threads << " threads, match " << k;
+        EXPECT_EQ(out.pairs[k].similarity, expected.pairs[k].similarity) << threads << " threads, match " << k;
+      }
+    }
+    // Fewer rows than parts: idle parts change nothing.
+    ASSERT_TRUE(matcher.match(d0.data(), 3, d1.data(), n1, &out).is_ok());
+    ASSERT_TRUE(single.match(d0.data(), 3, d1.data(), n1, &expected).is_ok());
+    ASSERT_EQ(out.count, expected.count) << threads << " threads, 3 rows";
+    ASSERT_TRUE(single.match(d0.data(), n0, d1.data(), n1, &expected).is_ok());
+  }
 }
 
 }  // namespace
