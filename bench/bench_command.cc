@@ -26,7 +26,7 @@ namespace {
 
 constexpr char kHelp[] =
     "usage: xfeat bench [--size WxH] [--threads N] [--frames N] [--warmup N] [--image FILE]\n"
-    "                   [--extract-only | --match-only | --star] [--json]\n"
+    "                   [--extract-only | --end-to-end-only | --match-only | --star] [--json]\n"
     "\n"
     "Times this build on this machine, as numbers (medians, never pass/fail):\n"
     "  extraction  the extractor (network and keypoint selection) on one frame, N times: median and\n"
@@ -45,6 +45,8 @@ constexpr char kHelp[] =
     "  --extract-only only the extraction part: each frame's work is one extract() (post-processing\n"
     "                 included) and nothing else, e.g. to count one extraction's instructions as the\n"
     "                 difference of --frames 2 and --frames 1 runs with --warmup 0\n"
+    "  --end-to-end-only  only the end-to-end part (its first frame has nothing to match, so one\n"
+    "                 end-to-end frame is the difference of --frames 3 and --frames 2 runs)\n"
     "  --match-only   only the global MNN matcher: the frame and its partner (golden/tum_05.pgm for the\n"
     "                 default frame, else the frame shifted a few pixels) are extracted once, then each\n"
     "                 frame's work is one MnnMatcher::match() of their keypoints on --threads threads\n"
@@ -142,7 +144,8 @@ int bench_command(int argc, char** argv) {
   CommandLine cl;
   Status s = cl.parse(argc, argv, {{"--frames", true}, {"--warmup", true}, {"--image", true}, {"--json", false},
                                    {"--star", false}, {"--size", true}, {"--threads", true},
-                                   {"--extract-only", false}, {"--match-only", false}, {"--help", false}});
+                                   {"--extract-only", false}, {"--match-only", false}, {"--end-to-end-only", false},
+                                   {"--help", false}});
   if (s && cl.has("--help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -165,8 +168,9 @@ int bench_command(int argc, char** argv) {
                         "XFEAT_FRAME_SIZE (rebuild with -DXFEAT_FRAME_SIZE=%dx%d to bench %dx%d)",
                         graph.frame_w, graph.frame_h, w, h, w, h);
   }
-  if (s && int(cl.has("--star")) + int(cl.has("--extract-only")) + int(cl.has("--match-only")) > 1)
-    s = Status::error("--star, --extract-only and --match-only do not combine");
+  if (s && int(cl.has("--star")) + int(cl.has("--extract-only")) + int(cl.has("--match-only")) +
+                   int(cl.has("--end-to-end-only")) > 1)
+    s = Status::error("--star, --extract-only, --end-to-end-only and --match-only do not combine");
   if (!s) return fail("bench", s);
 
   ExtractorOptions options;
@@ -206,7 +210,8 @@ int bench_command(int argc, char** argv) {
   std::vector<double> graph_ms;  // sum of the ops: the network without keypoint selection
   ms.reserve(static_cast<size_t>(frames));
   for (auto& v : layer_ms) v.reserve(static_cast<size_t>(frames));
-  for (int i = 0; i < warmup + frames; ++i) {
+  const int extraction_frames = cl.has("--end-to-end-only") ? 0 : warmup + frames;
+  for (int i = 0; i < extraction_frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     clock.start();
     s = extractor.extract(image::view_of(img.frame), features);
@@ -222,8 +227,10 @@ int bench_command(int argc, char** argv) {
     graph_ms.push_back(sum);
   }
   extractor.set_run_hooks(nullptr);
-  const double median = percentile(ms, 0.5), p90 = percentile(ms, 0.9);
-  const double network_median = percentile(graph_ms, 0.5);
+  // --end-to-end-only runs no extraction part: its figures are 0.
+  const auto median_or_zero = [](const std::vector<double>& v) { return v.empty() ? 0.0 : percentile(v, 0.5); };
+  const double median = median_or_zero(ms), p90 = ms.empty() ? 0.0 : percentile(ms, 0.9);
+  const double network_median = median_or_zero(graph_ms);
   const int keypoints = features.count;
 
   // End to end: a sequence, each frame extracted, matched to the previous one and tracked.
@@ -245,7 +252,7 @@ int bench_command(int argc, char** argv) {
       for (int k = 0; k < 8; ++k) seq.push_back(shifted_frame(img.frame, 2 * k, k));  // a slow pan
       sequence = source + " shifted 2 px right, 1 px down per frame (8 frames, cycled)";
     }
-    Tracker tracker{TrackerOptions{}};
+    Tracker tracker(TrackerOptions{}, &extractor.pool());  // as `xfeat track`: the matcher on the extractor's threads
     TrackFrame tracked(tracker.capacity());
     std::vector<double> e2e, matches;
     e2e.reserve(static_cast<size_t>(frames));
@@ -293,7 +300,7 @@ int bench_command(int argc, char** argv) {
       std::printf("%s{\"name\": \"%s\", \"kind\": \"%s\", \"kernel\": \"%s\", \"shape\": \"%dx%dx%d\", "
                   "\"split\": \"%s\", \"ms_median\": %.4f}",
                   op ? ", " : "", json_escape(o.name).c_str(), o.kind, o.kernel, o.c, o.h, o.w, o.split,
-                  percentile(layer_ms[op], 0.5));
+                  median_or_zero(layer_ms[op]));
     }
     std::printf("]}\n");
   } else {
@@ -301,19 +308,21 @@ int bench_command(int argc, char** argv) {
                 g.frame_h, g.net_w, g.net_h, arch_name(), extractor.threads(), extractor.threads() == 1 ? "" : "s");
     std::printf("  kernels:");
     for (const std::string& k : kernels) std::printf(" %s", k.c_str());
-    std::printf("\n  extract: median %.2f ms, p90 %.2f ms over %d frames (%.1f FPS), %d keypoints; network %.2f ms, "
-                "keypoint selection %.2f ms\n",
-                median, p90, frames, 1000.0 / median, keypoints, network_median, median - network_median);
+    std::printf("\n");
+    if (!ms.empty())
+      std::printf("  extract: median %.2f ms, p90 %.2f ms over %d frames (%.1f FPS), %d keypoints; network %.2f ms, "
+                  "keypoint selection %.2f ms\n",
+                  median, p90, frames, 1000.0 / median, keypoints, network_median, median - network_median);
     if (!extract_only)
       std::printf("  end to end (extract, match to previous, track): median %.2f ms, p90 %.2f ms (%.1f FPS), "
                   "%.0f matches; sequence %s\n",
                   e2e_median, e2e_p90, fps, matches_median, sequence.c_str());
     std::printf("  arena %zu bytes, keypoint scratch %zu bytes, peak RSS %ld kB\n", g.arena_bytes,
                 extractor.scratch_bytes(), usage.ru_maxrss);
-    std::printf("  per layer (median ms; split over threads by):\n");
-    for (int op = 0; op < g.op_count; ++op) {
+    if (!ms.empty()) std::printf("  per layer (median ms; split over threads by):\n");
+    for (int op = 0; !ms.empty() && op < g.op_count; ++op) {
       const GraphOp& o = g.ops[op];
-      const double t = percentile(layer_ms[op], 0.5);
+      const double t = median_or_zero(layer_ms[op]);
       std::printf("    %2d %-20s %-22s %-32s %3dx%3dx%3d %-12s %8.3f %5.1f%%\n", op, o.name, o.kind, o.kernel, o.c,
                   o.h, o.w, o.split, t, 100.0 * t / median);
     }

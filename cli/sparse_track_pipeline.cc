@@ -9,7 +9,9 @@ namespace {
 class SparseTrackPipeline : public TrackPipeline {
  public:
   SparseTrackPipeline(const ExtractorOptions& extractor, const TrackerOptions& tracker)
-      : extractor_(model::default_graph(), extractor), tracker_(tracker), features_(tracker.capacity) {}
+      : extractor_(model::default_graph(), extractor),
+        tracker_(tracker, &extractor_.pool()),  // the matcher on the extractor's threads
+        features_(tracker.capacity) {}
 
   int frame_width() const override { return extractor_.frame_width(); }
   int frame_height() const override { return extractor_.frame_height(); }

@@ -18,7 +18,7 @@ StarMatcher::StarMatcher(const FineMatcherDesc& fine_matcher, int capacity, Thre
       pool_(pool ? *pool : own_pool_),
       capacity_(std::max(capacity, 0)),
       min_confidence_(min_confidence),
-      mnn_(capacity_),
+      mnn_(capacity_, &pool_),
       coarse_(capacity_),
       input_(static_cast<size_t>(kRefineRows) * fine_matcher.input_dim),
       ping_(static_cast<size_t>(kRefineRows) * fine_matcher.hidden_dim),

@@ -17,9 +17,9 @@ TrackerOptions TrackerOptions::realtime_demo() {
   return o;
 }
 
-Tracker::Tracker(const TrackerOptions& options)
+Tracker::Tracker(const TrackerOptions& options, ThreadPool* pool)
     : options_(options),
-      matcher_(std::max(options.capacity, 0)),
+      matcher_(std::max(options.capacity, 0), pool),
       matches_(std::max(options.capacity, 0)),
       verifier_(std::max(options.capacity, 0)) {
   options_.capacity = std::max(options_.capacity, 0);

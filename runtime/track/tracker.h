@@ -75,7 +75,9 @@ class Tracker {
  public:
   static constexpr uint32_t kNoTrackId = std::numeric_limits<uint32_t>::max();
 
-  explicit Tracker(const TrackerOptions& options = TrackerOptions());
+  // `pool`: threads the matcher splits its rows over (e.g. the extractor's; it must outlive the
+  // tracker); nullptr: the calling thread only. The matches do not depend on it.
+  explicit Tracker(const TrackerOptions& options = TrackerOptions(), ThreadPool* pool = nullptr);
   const TrackerOptions& options() const { return options_; }
   int capacity() const { return options_.capacity; }
 

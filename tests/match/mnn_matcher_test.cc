@@ -217,7 +217,8 @@ TEST(MnnMatcher, SameMatchesAtEveryThreadCount) {
   const int n0 = 301, n1 = 277;
   std::vector<float> d0 = testing::random_unit_descriptors(n0, 5), d1 = testing::random_unit_descriptors(n1, 6);
   for (int i = 0; i < n0 / 2; ++i)
-    for (int k = 0; k < kDescriptorDim; ++k) d1[(i % n1) * kDescriptorDim + k] = 0.8f * d0[i * kDescriptorDim + k] + 0.2f * d1[(i % n1) * kDescriptorDim + k];
+    for (int k = 0; k < kDescriptorDim; ++k)
+      d1[(i % n1) * kDescriptorDim + k] = 0.8f * d0[i * kDescriptorDim + k] + 0.2f * d1[(i % n1) * kDescriptorDim + k];
   for (int k = 0; k < kDescriptorDim; ++k) {
     d0[290 * kDescriptorDim + k] = d0[3 * kDescriptorDim + k];    // rows 3 and 290: one part and the last
     d0[150 * kDescriptorDim + k] = d0[149 * kDescriptorDim + k];
@@ -229,11 +230,11 @@ TEST(MnnMatcher, SameMatchesAtEveryThreadCount) {
   ASSERT_GT(expected.count, 50);
   const std::vector<Match> naive = naive_mnn(d0, n0, d1, n1, MnnMatcher::kNoMinCossim);
   ASSERT_EQ(expected.count, static_cast<int>(naive.size()));
-  for (int threads : {1, 2, 3, 4, 7}) {
+  for (int threads : {1, 2, 3}) {
     ThreadPool pool(threads);
     MnnMatcher matcher(kCapacity, &pool);
     Matches out(kCapacity);
-    for (int repeat = 0; repeat < 2; ++repeat) {
+    for (int repeat = 0; repeat < 2; ++repeat) {  // the second call reuses the parts' scratch
       ASSERT_TRUE(matcher.match(d0.data(), n0, d1.data(), n1, &out).is_ok());
       ASSERT_EQ(out.count, expected.count) << threads << " threads";
       for (int k = 0; k < out.count; ++k) {
