@@ -14,8 +14,8 @@
 #
 # CROSS_BUILD: an aarch64 build (scripts/test-aarch64.sh makes build-aarch64). env: XFEAT_SHARED
 # (default ../shared), A53_THREADS ("1 4"), A53_GHZ (1.5), A53_OUT (CROSS_BUILD/a53cycles),
-# A53_TOOL (a53cycles directory; default a writable copy of $XFEAT_SHARED/tools/a53cycles in
-# /tmp/a53cycles-tool, made on first use, where its plugin is built). Writes $A53_OUT/WORK/tT/ and
+# A53_TOOL (a53cycles directory; default $XFEAT_SHARED/tools/a53cycles if its plugin is built,
+# else a writable copy in /tmp/a53cycles-tool, where it is built on first use). Writes $A53_OUT/WORK/tT/ and
 # $A53_OUT/summary.json; prints a table. Takes minutes per run on a loaded 2-core host.
 set -euo pipefail
 cross="$(cd "${1:?usage: a53_estimate.sh CROSS_BUILD [extract|match|e2e ...]}" && pwd)"
@@ -26,10 +26,13 @@ shared="${XFEAT_SHARED:-$(cd "$(dirname "$0")/../.." && pwd)/shared}"
 read -r -a threads <<< "${A53_THREADS:-1 4}"
 ghz="${A53_GHZ:-1.5}"
 out="${A53_OUT:-$cross/a53cycles}"
-tool="${A53_TOOL:-/tmp/a53cycles-tool}"
-if [ ! -x "$tool/a53cycles" ]; then
-  cp -r "$shared/tools/a53cycles" "$tool"
-  chmod -R u+w "$tool"
+tool="${A53_TOOL:-$shared/tools/a53cycles}"
+if [ ! -f "$tool/a53prof.so" ]; then  # not built there: build a writable copy
+  tool=/tmp/a53cycles-tool
+  if [ ! -x "$tool/a53cycles" ]; then
+    cp -r "$shared/tools/a53cycles" "$tool"
+    chmod -R u+w "$tool"
+  fi
 fi
 
 for work in "${works[@]}"; do

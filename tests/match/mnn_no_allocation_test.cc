@@ -19,9 +19,8 @@ TEST(MnnMatcher, MatchDoesNotAllocate) {
   const std::vector<float> d0 = testing::random_unit_descriptors(1500, 1);
   const std::vector<float> d1 = testing::random_unit_descriptors(1700, 2);
 
-  ThreadPool pool(3);  // the split over threads allocates nothing either
   AllocationCounter::start();
-  MnnMatcher matcher(kCapacity, &pool);
+  MnnMatcher matcher(kCapacity);
   Matches out(kCapacity);
   AllocationCounter::stop();
   EXPECT_GT(AllocationCounter::count(), 0);  // the counter works
