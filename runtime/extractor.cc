@@ -72,6 +72,7 @@ void Extractor::init(ExtractorOptions options) {
 Extractor::~Extractor() = default;
 
 size_t Extractor::scratch_bytes() const { return parts_ ? parts_->selector.scratch_bytes() : 0; }
+ThreadPool& Extractor::pool() { return parts_->pool; }
 int Extractor::threads() const { return parts_ ? parts_->pool.threads() : 0; }
 
 Status Extractor::extract(const image::GrayView& frame, Features& out) {

@@ -64,6 +64,8 @@ class Extractor {
   bool owns_arena() const { return owned_arena_ != nullptr; }
   size_t scratch_bytes() const;  // keypoint selection's scratch
   int threads() const;
+  // The threads the graph runs on, e.g. for the matcher between two extractions.
+  ThreadPool& pool();
 
   // Profiling: per-op callbacks for every following extract() (nullptr: off, the default). The
   // hooks must outlive their use; graph().ops describes the ops they are called for.

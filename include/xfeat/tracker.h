@@ -78,7 +78,9 @@ class Tracker {
   static constexpr TrackId kNoTrackId = std::numeric_limits<TrackId>::max();
   static constexpr int32_t kMaxAge = std::numeric_limits<int32_t>::max();  // ages saturate here
 
-  explicit Tracker(const TrackerOptions& options = TrackerOptions());
+  // `pool`: threads the matcher splits its rows over (e.g. the extractor's; it must outlive the
+  // tracker); nullptr: the calling thread only. The matches do not depend on it.
+  explicit Tracker(const TrackerOptions& options = TrackerOptions(), ThreadPool* pool = nullptr);
   ~Tracker();
   Tracker(Tracker&&) noexcept;
   Tracker& operator=(Tracker&&) noexcept;
