@@ -67,8 +67,16 @@ class ViewServerTest : public ::testing::Test {
     publisher_ = std::make_unique<Publisher>(server_->feed());
   }
   void TearDown() override {
-    // The server still answers, and the tracker went on publishing through all of it.
-    EXPECT_EQ(status_line(fetch(server_->port(), "GET /stats HTTP/1.1\r\n\r\n")), "HTTP/1.1 200 OK");
+    // The server still answers, and the tracker went on publishing through all of it. Slots of
+    // connections a test just closed free up when the server thread notices the close, so a 503
+    // may come first: wait for the 200 (a generous deadline, not a timing assumption).
+    std::string answer;
+    for (int attempt = 0; attempt < 200; ++attempt) {
+      answer = status_line(fetch(server_->port(), "GET /stats HTTP/1.1\r\n\r\n"));
+      if (answer != "HTTP/1.1 503 Service Unavailable") break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    EXPECT_EQ(answer, "HTTP/1.1 200 OK");
     const uint64_t before = publisher_->frames();
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     EXPECT_GT(publisher_->frames(), before);
