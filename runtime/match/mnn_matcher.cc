@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "runtime/match/f32_similarity_argmax_tile.h"
+#include "runtime/threads/thread_pool.h"
 #if XFEAT_MATCH_NEON
 #include "runtime/match/arm/f32_similarity_tile_neon.h"
 #elif XFEAT_MATCH_AVX512

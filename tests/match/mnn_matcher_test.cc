@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "xfeat/mnn_matcher.h"
+#include "runtime/threads/thread_pool.h"
 #include "tests/match/random_descriptors.h"
 
 namespace xfeat {

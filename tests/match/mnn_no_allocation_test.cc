@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "xfeat/mnn_matcher.h"
+#include "runtime/threads/thread_pool.h"
 #include "tests/match/random_descriptors.h"
 #include "tests/support/allocation_counter.h"
 
