@@ -40,9 +40,10 @@ struct TrackSessionOptions {
   std::string draw_dir;               // a PNG per frame with track trails, when not empty
   ExtractorOptions extractor;
   TrackerOptions tracker;             // the mnn tracker's (use_lk false, or a reference frame)
-  // Frame-to-frame tracking by Lucas–Kanade tracks confirmed by keypoints (LkTracker) rather than
-  // by mutual nearest-neighbour matches (Tracker, `--tracker mnn`); reference-frame modes match.
-  bool use_lk = false;
+  // Frame-to-frame tracking by Lucas–Kanade tracks confirmed by keypoints (LkTracker, the default,
+  // as `xfeat track`'s) rather than by mutual nearest-neighbour matches (Tracker, `--tracker mnn`);
+  // reference-frame modes always match.
+  bool use_lk = true;
   LkTrackerOptions lk_tracker;
   int reference_frame = -1;           // >= 0: match every frame to this one
   bool star = false;                  // XFeat* semi-dense matches to the reference frame
