@@ -122,7 +122,8 @@ TEST(XfeatCli, FifoDevicesAndHugeImagesAreClearErrorsAtOnce) {
                {dir + "/big.pgm --max-image-pixels 4095", "exceeds the limit of 4095 pixels"},
                {dir + "/big.pgm --max-image-pixels 0", "--max-image-pixels"}};
   for (const auto& c : cases) {
-    const auto r = run_command("timeout 60 " + kXfeat + " extract " + c.args);
+    // `timeout` first: the emulator prefix (cross builds) goes before xfeat, not before timeout.
+    const auto r = run_command("timeout 60 " + ::xfeat::testing::with_emulator(kXfeat + " extract " + c.args));
     EXPECT_EQ(r.exit_code, 1) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.reason), std::string::npos) << r.err;
   }
