@@ -11,26 +11,14 @@
 #include "xfeat/mnn_matcher.h"
 
 namespace xfeat::cli {
-namespace {
-
-// The synthetic partner: frame0 moved by this many pixels, edges replicated (as --star's).
-constexpr int kShiftX = 5, kShiftY = 3;
-
-}  // namespace
-
 int match_bench(Extractor& extractor, const ImageFrame& frame0, const std::string& source,
                 const std::string& partner_path, int frames, int warmup, bool json) {
   image::GrayImage partner;
-  std::string partner_name = partner_path;
-  if (partner_path.empty()) {
-    partner = shifted_frame(frame0.frame, kShiftX, kShiftY);
-    partner_name = "shifted copy";
-  } else {
-    ImageFrame loaded;
-    Status s = load_image_frame(partner_path, extractor.frame_width(), extractor.frame_height(), &loaded);
-    if (!s) return fail("bench", s);
-    partner = std::move(loaded.frame);
-  }
+  std::string partner_name;
+  if (Status s = partner_frame(frame0.frame, partner_path, extractor.frame_width(), extractor.frame_height(),
+                               &partner, &partner_name);
+      !s)
+    return fail("bench", s);
   Features f0, f1;
   Status s = extractor.extract(image::view_of(frame0.frame), f0);
   if (s) s = extractor.extract(image::view_of(partner), f1);

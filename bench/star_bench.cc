@@ -16,9 +16,6 @@
 namespace xfeat::cli {
 namespace {
 
-// The synthetic partner: frame0 moved by this many pixels, edges replicated.
-constexpr int kShiftX = 5, kShiftY = 3;
-
 double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
@@ -34,16 +31,11 @@ int star_bench(const ImageFrame& frame0, const std::string& source, const std::s
   StarMatches matches(extractor.capacity());
 
   image::GrayImage partner;
-  std::string partner_name = partner_path;
-  if (partner_path.empty()) {
-    partner = shifted_frame(frame0.frame, kShiftX, kShiftY);
-    partner_name = "shifted copy";
-  } else {
-    ImageFrame loaded;
-    Status s = load_image_frame(partner_path, extractor.frame_width(), extractor.frame_height(), &loaded);
-    if (!s) return fail("bench", s);
-    partner = std::move(loaded.frame);
-  }
+  std::string partner_name;
+  if (Status s = partner_frame(frame0.frame, partner_path, extractor.frame_width(), extractor.frame_height(),
+                               &partner, &partner_name);
+      !s)
+    return fail("bench", s);
 
   std::vector<double> pair_ms, extract_ms, match_ms;
   for (int i = 0; i < warmup + pairs; ++i) {
