@@ -47,7 +47,8 @@ for work in "${works[@]}"; do
     mkdir -p "$d"
     for n in "${frames[@]}"; do
       echo "== $work, T=$t: xfeat bench $mode --threads $t --frames $n --warmup 0"
-      "$tool/a53cycles" --regions --no-aslr --ghz "$ghz" --top 10 -E "XFEAT_SHARED=$shared" \
+      # --lib /lib: the cross libc before the arm64 multiarch one (toolchains/aarch64-linux-gnu.cmake)
+      "$tool/a53cycles" --regions --no-aslr --ghz "$ghz" --top 10 -E "XFEAT_SHARED=$shared" --lib /lib \
         --profile "$d/n$n.profile" --json "$d/n$n.json" -- \
         "$cross/bin/xfeat" bench "$mode" --threads "$t" --frames "$n" --warmup 0 --json > "$d/report_n$n.txt"
       grep '^{' "$d/report_n$n.txt" > "$d/bench_n$n.json" || true

@@ -24,11 +24,16 @@ struct LkTrackerOptions {
   // Pyramid levels: 2 halvings reach about 4x the window beyond the motion prediction; each level
   // costs every track one more refinement.
   int levels = 3;
-  LkRefineParams lk{/*half_window: 15x15*/ 7, /*max_iterations*/ 20, /*epsilon px*/ 0.01f};
+  // A step under 0.1 px ends the finest level (coarse levels: 0.2 px). Measured on the dev sets
+  // against 0.01 px: 2.9 instead of 4.2 iterations per level, and no less precise (98.0 -> 99.0%
+  // within 1 px on the normal set, 91.8 -> 94.4% on the hard one: once the motion prediction
+  // is good, further steps mostly follow noise).
+  LkRefineParams lk{/*half_window: 15x15*/ 7, /*max_iterations*/ 20, /*epsilon px*/ 0.1f};
   float min_eigenvalue = 0.25f;   // (grey level / px)^2 per pixel: weaker templates do not track
   float min_correlation = 0.7f;   // patch correlation (gain/bias invariant) a refined point must keep
   float max_fb_error_px = 0.5f;   // forward-backward: the backward refinement must return this close
-  int fb_levels = 3;              // pyramid levels of the backward refinement
+  int fb_levels = 2;              // pyramid levels of the backward refinement (1: ~60 fewer tracks
+                                  // a frame on the hard dev set)
   // Tracks end (and none start) this close to the frame's edge: a window reaching past the edge
   // reads replicated border pixels that do not move with the scene (measured on the dev sets:
   // 99.2% within 1 px inside 10 px of the edge, 82-92% closer).

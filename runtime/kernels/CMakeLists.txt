@@ -15,6 +15,7 @@ add_library(xfeat_kernels STATIC
   generic/f32_pyramid_down2.cc
   generic/f32_resize_bilinear.cc
   generic/f32_resize_bilinear_scaled.cc
+  generic/f32_scharr_gradients.cc
   generic/f32_sigmoid.cc
   generic/f32_softmax_heatmap8.cc
   generic/f32_space_to_depth8.cc
@@ -31,22 +32,27 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
     arm/f32_conv3x3s1p1__neon_8x12.cc
     arm/f32_conv3x3s2p1__neon_8x12.cc
     arm/f32_linear__neon_8x8.cc
-    arm/f32_lk_iterate__neon_x4.cc
     arm/f32_resize_bilinear__neon_x4.cc
     arm/f32_resize_bilinear_scaled__neon_x4.cc
     arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc)
-  target_sources(xfeat_kernels PRIVATE ${_xfeat_neon_kernels} arm/f32_conv3x3s1p1_wino4x4__neon_8x12.cc)
+  set(_xfeat_neon_scheduled_kernels
+    arm/f32_conv3x3s1p1_wino4x4__neon_8x12.cc
+    arm/f32_lk_iterate__neon_x4.cc
+    arm/f32_lk_template__neon_x4.cc)
+  target_sources(xfeat_kernels PRIVATE ${_xfeat_neon_kernels} ${_xfeat_neon_scheduled_kernels})
   # GCC 12's pre-allocation scheduler hoists the tile loops' loads until the live q registers no
   # longer fit and the allocator adds moves to the hot loop (67 instructions per 48 fmla, not 61);
   # and loop distribution turns the panel's short row copies into memcpy/memset calls, whose
   # dispatch costs more than the copy (3x the packing instructions).
   set_source_files_properties(${_xfeat_neon_kernels} PROPERTIES
     COMPILE_OPTIONS "-fno-schedule-insns;-fno-tree-loop-distribute-patterns")
-  # The Winograd kernel keeps GCC's pre-allocation scheduler: its transforms are chains of
-  # dependent FP operations, which the in-order A53 runs at a third of its issue rate unless
-  # independent rows are interleaved (-fno-schedule-insns: 85 estimated cycles per 29-instruction
-  # row transform, resource bound 14.5).
-  set_property(SOURCE arm/f32_conv3x3s1p1_wino4x4__neon_8x12.cc APPEND PROPERTY COMPILE_OPTIONS -fno-tree-loop-distribute-patterns)
+  # The Winograd and Lucas–Kanade kernels keep GCC's pre-allocation scheduler: their loops are
+  # chains of dependent FP operations, which the in-order A53 runs at a third of its issue rate
+  # unless independent ones are interleaved (-fno-schedule-insns: 85 estimated cycles per
+  # 29-instruction Winograd row transform, resource bound 14.5; 150 per 43-instruction step of
+  # the Lucas–Kanade window sums, resource bound 21.5).
+  set_source_files_properties(${_xfeat_neon_scheduled_kernels} PROPERTIES
+    COMPILE_OPTIONS -fno-tree-loop-distribute-patterns)
   # The resize is bit-exact with the generic kernel by issuing exactly the fused multiply-adds GCC
   # makes of the generic one (kernels_neon.h): nothing else in it may be fused.
   set_property(SOURCE arm/f32_resize_bilinear_scaled__neon_x4.cc APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)

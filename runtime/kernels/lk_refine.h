@@ -1,10 +1,12 @@
-// The contract of the Lucas–Kanade refinement kernels (generic/f32_lk_refine.cc, the
-// specification, and its SIMD variants): one point, one pyramid level, forward-additive iterations
-// of the classical pyramidal tracker (Bouguet's, as OpenCV's calcOpticalFlowPyrLK) with a gain and
-// bias compensated residual, so an exposure change between the frames does not move the point.
+// The contract of the Lucas–Kanade refinement kernels (generic/f32_lk_template.cc and
+// generic/f32_lk_iterate.cc, the specification, and their SIMD variants): one point, one pyramid
+// level, forward-additive iterations of the classical pyramidal tracker (Bouguet's, as OpenCV's
+// calcOpticalFlowPyrLK) with a gain and bias compensated residual, so an exposure change between
+// the frames does not move the point.
 // Host and device code: no intrinsics.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -14,8 +16,12 @@ namespace xfeat::kernels {
 
 // One pyramid level: `data` points at pixel (0, 0) of a plane of floats, rows `stride` floats
 // apart, readable `pad` pixels beyond every edge (the tracker's pyramid replicates the border there).
+// `gx` and `gy`, laid out alike, are its Scharr gradients (f32_scharr_gradients), readable `pad` - 1
+// pixels beyond every edge; only the template reads them.
 struct LkPlane {
   const float* data = nullptr;
+  const float* gx = nullptr;
+  const float* gy = nullptr;
   int width = 0, height = 0;
   int stride = 0;
   int pad = 0;
@@ -38,31 +44,36 @@ struct LkResult {
   int status = kLkDegenerate;
 };
 
-// What f32_lk_template leaves for f32_lk_iterate besides the arrays in scratch: the window's sums
-// (template values centred on their mean) and the inverse of its structure tensor.
+// A template: the window of `prev` and of its gradient planes around the point, with the sums of
+// it the iterations need. A point on a pixel is read in place from the planes; elsewhere the window
+// is bilinearly resampled into the caller's scratch (lk_template_scratch_floats).
 struct LkTemplate {
   int half_window = 0;
+  const float *values = nullptr, *gx = nullptr, *gy = nullptr;  // the window's top-left pixel
+  int stride = 0;                 // floats from one row of the window to the next
   float mean = 0, variance = 0;   // of the template's values
   float sum_gx = 0, sum_gy = 0;   // sum of the gradients
-  float sum_gxi = 0, sum_gyi = 0; // sum of gradient times centred template
+  float sum_gxi = 0, sum_gyi = 0; // sum of gradient times centred value
   float inv_a11 = 0, inv_a12 = 0, inv_a22 = 0;  // the structure tensor's inverse (0 when degenerate)
   float min_eigenvalue = 0;       // of the structure tensor over the window area
   bool degenerate = true;
 };
 
-// Where the window's arrays sit in scratch, after the bordered template: centred values, x and y
-// gradients, (2 * half_window + 1)^2 floats each, row-major.
-constexpr int lk_window_offset(int half_window) { return (2 * half_window + 3) * (2 * half_window + 3); }
-constexpr int lk_window_area(int half_window) { return (2 * half_window + 1) * (2 * half_window + 1); }
+// The window: (2 * half_window + 1)^2 pixels. SIMD variants read its rows as whole vectors of four,
+// lk_window_row(half_window) floats, and mask the pixels past the window.
+constexpr int lk_window_side(int half_window) { return 2 * half_window + 1; }
+constexpr int lk_window_row(int half_window) { return (lk_window_side(half_window) + 3) / 4 * 4; }
+constexpr int lk_window_area(int half_window) { return lk_window_side(half_window) * lk_window_side(half_window); }
 
-// Pixels a point must keep from the padded plane's edge: the template's one-pixel gradient border
-// plus the bilinear neighbour. A plane needs pad >= lk_required_pad(half_window).
-constexpr int lk_required_pad(int half_window) { return half_window + 3; }
+// Pixels a point must keep from the padded plane's edge: a point in view (lk_in_view) reads its
+// window and the bilinear neighbour up to half_window + 2 pixels beyond an edge (the gradients
+// there need one more), and a SIMD variant's last vector of a row up to three more.
+// A plane needs pad >= lk_required_pad(half_window).
+constexpr int lk_required_pad(int half_window) { return half_window + 5; }
 
-// Scratch floats one call needs: the template with its gradient border, then its values and two
-// gradients over the window.
-constexpr int lk_scratch_floats(int half_window) {
-  return (2 * half_window + 3) * (2 * half_window + 3) + 3 * (2 * half_window + 1) * (2 * half_window + 1);
+// Scratch floats a resampled template needs: its three arrays, rows of lk_window_row floats.
+constexpr int lk_template_scratch_floats(int half_window) {
+  return 3 * lk_window_side(half_window) * lk_window_row(half_window);
 }
 
 // Whether a point at (x, y) on `plane` is in view: within one pixel of the level.
@@ -70,32 +81,61 @@ inline bool lk_in_view(const LkPlane& plane, float x, float y) {
   return x >= -1.0f && y >= -1.0f && x <= static_cast<float>(plane.width) && y <= static_cast<float>(plane.height);
 }
 
-// The template's window arrays in scratch (lk_window_offset): centred values, x and y gradients.
-struct LkWindow {
-  int n;  // pixels per side
-  const float *values, *gx, *gy;
-};
-inline LkWindow lk_window(const LkTemplate& t, const float* scratch) {
-  const int n = 2 * t.half_window + 1;
-  const float* values = scratch + lk_window_offset(t.half_window);
-  return LkWindow{n, values, values + n * n, values + 2 * n * n};
-}
-
 // The window sums one iteration needs, J the current frame's window centred on the template's mean:
-// sum J, J^2, template * J, x gradient * J, y gradient * J.
+// sum J, J^2, template value * J (uncentred values: lk_iterate centres it), x and y gradient * J.
 struct LkWindowSums {
   float j = 0, jj = 0, ij = 0, gxj = 0, gyj = 0;
 };
 
-// Where an iteration samples: the window's top-left pixel (at offset -half_window from the
-// position's integer part) and the bilinear weights every pixel of the window shares.
-struct LkSampling {
-  const float* top_left;
-  float w00, w01, w10, w11;
+// The sums over the window a template is made of (f32_lk_template variants), its values taken
+// relative to a shift c (the centre pixel's value, so that sums of squares do not cancel): the
+// structure tensor, sums of gradients, of values, of their squares and of gradient times value.
+struct LkTemplateSums {
+  double a11 = 0, a12 = 0, a22 = 0, gx = 0, gy = 0, v = 0, vv = 0, gxv = 0, gyv = 0;
 };
 
+// The template from its window (t->values, gx, gy, stride set) and sums: mean, variance, the
+// structure tensor's smallest eigenvalue and inverse.
+inline void lk_template_from_sums(int half_window, float shift, const LkTemplateSums& s, LkTemplate* t) {
+  // Below this smallest eigenvalue (grey^2 / px^2 per window pixel) the tensor is numerically
+  // singular; trackers reject far weaker templates with their own threshold.
+  constexpr double kSingularEigenvalue = 1e-6;
+  const double area = lk_window_area(half_window), mean = s.v / area;  // relative to the shift
+  t->half_window = half_window;
+  t->mean = static_cast<float>(mean + shift);
+  t->variance = static_cast<float>(std::max(s.vv / area - mean * mean, 0.0));
+  t->sum_gx = static_cast<float>(s.gx), t->sum_gy = static_cast<float>(s.gy);
+  t->sum_gxi = static_cast<float>(s.gxv - mean * s.gx), t->sum_gyi = static_cast<float>(s.gyv - mean * s.gy);
+  const double min_eig = (s.a11 + s.a22 - std::sqrt((s.a11 - s.a22) * (s.a11 - s.a22) + 4 * s.a12 * s.a12)) / (2.0 * area);
+  const double det = s.a11 * s.a22 - s.a12 * s.a12;
+  t->min_eigenvalue = static_cast<float>(min_eig);
+  t->degenerate = !(min_eig > kSingularEigenvalue) || !(det > 0);
+  if (t->degenerate) {
+    t->inv_a11 = t->inv_a12 = t->inv_a22 = 0;
+    return;
+  }
+  t->inv_a11 = static_cast<float>(s.a22 / det);
+  t->inv_a12 = static_cast<float>(-s.a12 / det);
+  t->inv_a22 = static_cast<float>(s.a11 / det);
+}
+
+// The bilinear weights of a sampling position's fraction, and the offset of its window's top-left
+// pixel (half_window up and left of the position's integer part) from pixel (0, 0). A position on
+// a pixel has the weights 1, 0, 0, 0.
+struct LkBilinear {
+  ptrdiff_t top_left;
+  float w00, w01, w10, w11;
+};
+inline LkBilinear lk_bilinear(const LkPlane& plane, float x, float y, int half_window) {
+  const float fx0 = std::floor(x), fy0 = std::floor(y);
+  const float ax = x - fx0, ay = y - fy0;
+  return LkBilinear{static_cast<ptrdiff_t>(static_cast<int>(fy0) - half_window) * plane.stride +
+                        (static_cast<int>(fx0) - half_window),
+                    (1 - ax) * (1 - ay), ax * (1 - ay), (1 - ax) * ay, ax * ay};
+}
+
 // The iteration loop every f32_lk_iterate variant shares (generic/f32_lk_iterate.cc documents
-// it); a variant supplies only `window_sums(const LkSampling&) -> LkWindowSums`, the hot loop.
+// it); a variant supplies only `window_sums(const LkBilinear&) -> LkWindowSums`, the hot loop.
 template <class WindowSums>
 void lk_iterate(const LkPlane& cur, const LkTemplate& t, float guess_x, float guess_y, const LkParams& params,
                 WindowSums&& window_sums, LkResult* result) {
@@ -114,17 +154,13 @@ void lk_iterate(const LkPlane& cur, const LkTemplate& t, float guess_x, float gu
       r.status = kLkOutOfView;
       break;
     }
-    const float fx0 = std::floor(r.x), fy0 = std::floor(r.y);
-    const float ax = r.x - fx0, ay = r.y - fy0;
-    LkSampling at;
-    at.top_left = cur.data + static_cast<ptrdiff_t>(static_cast<int>(fy0) - hw) * cur.stride + (static_cast<int>(fx0) - hw);
-    at.w00 = (1 - ax) * (1 - ay), at.w01 = ax * (1 - ay), at.w10 = (1 - ax) * ay, at.w11 = ax * ay;
-    const LkWindowSums s = window_sums(at);
+    const LkWindowSums s = window_sums(lk_bilinear(cur, r.x, r.y, hw));
     const float mean_j = s.j / area;
     const float var_j = s.jj / area - mean_j * mean_j;
     const bool textured = var_j > 1e-6f * (t.variance + 1.0f);
     const float gain = textured ? std::sqrt(t.variance / var_j) : 1.0f;
-    r.correlation = textured && t.variance > 0 ? (s.ij / area) / std::sqrt(t.variance * var_j) : 0.0f;
+    const float covariance = (s.ij - t.mean * s.j) / area;  // sum of (I - mean) (J - mean) / area
+    r.correlation = textured && t.variance > 0 ? covariance / std::sqrt(t.variance * var_j) : 0.0f;
     const float bx = gain * (s.gxj - mean_j * t.sum_gx) - t.sum_gxi;
     const float by = gain * (s.gyj - mean_j * t.sum_gy) - t.sum_gyi;
     const float dx = -(t.inv_a11 * bx + t.inv_a12 * by);

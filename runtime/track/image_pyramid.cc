@@ -20,6 +20,8 @@ ImagePyramid::ImagePyramid(int max_width, int max_height, int levels, int pad)
     w = (w + 1) / 2, h = (h + 1) / 2;
   }
   storage_.assign(total, 0.0f);
+  gx_.assign(total, 0.0f);
+  gy_.assign(total, 0.0f);
 }
 
 void ImagePyramid::replicate_border(int l) {
@@ -61,6 +63,12 @@ Status ImagePyramid::build(const image::GrayView& frame) {
       kernels::f32_pyramid_down2__generic(above.height, above.width, above.data, above.stride, origin, p.stride);
     }
     replicate_border(l);
+    // The gradients of the padded plane but its outermost ring (they read one pixel around).
+    const ptrdiff_t first = -static_cast<ptrdiff_t>(pad_ - 1) * (p.stride + 1);
+    const size_t at = static_cast<size_t>(p.data - storage_.data());
+    p.gx = gx_.data() + at, p.gy = gy_.data() + at;
+    kernels::f32_scharr_gradients__generic(h + 2 * (pad_ - 1), w + 2 * (pad_ - 1), p.data + first, p.stride,
+                                           const_cast<float*>(p.gx) + first, const_cast<float*>(p.gy) + first);
     w = (w + 1) / 2, h = (h + 1) / 2;
   }
   return Status::ok();

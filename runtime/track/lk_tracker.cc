@@ -46,8 +46,10 @@ LkTracker::LkTracker(const LkTrackerOptions& options)
                 ImagePyramid(options.max_width, options.max_height, options.levels,
                              kernels::lk_required_pad(std::max(options.lk.half_window, 1)))},
 #if defined(__aarch64__)  // the aarch64 build compiles the NEON kernels (runtime/kernels/CMakeLists.txt)
+      template_(&kernels::f32_lk_template__neon_x4),
       iterate_(&kernels::f32_lk_iterate__neon_x4),
 #else
+      template_(&kernels::f32_lk_template__generic),
       iterate_(&kernels::f32_lk_iterate__generic),
 #endif
       keypoint_grid_(std::max(options.capacity, 0), options.max_width, options.max_height,
@@ -60,7 +62,7 @@ LkTracker::LkTracker(const LkTrackerOptions& options)
   options_.capacity = std::max(options_.capacity, 0);
   options_.max_tracks = std::clamp(options_.max_tracks, 0, options_.capacity);
   options_.lk.half_window = std::max(options_.lk.half_window, 1);
-  scratch_.resize(kernels::lk_scratch_floats(options_.lk.half_window));
+  scratch_.resize(kernels::lk_template_scratch_floats(options_.lk.half_window));
   const size_t tracks = static_cast<size_t>(options_.max_tracks);
   x_.resize(tracks), y_.resize(tracks), new_x_.resize(tracks), new_y_.resize(tracks);
   descriptors_.resize(tracks * kDescriptorDim);
@@ -85,6 +87,12 @@ bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int lev
   levels = std::min({levels, from.levels(), to.levels()});
   const float top = 1.0f / static_cast<float>(1 << (levels - 1));
   float dx = (gx - px) * top, dy = (gy - py) * top;  // displacement on the current level
+  // The first level starts from the prediction, where a short step need not mean convergence
+  // (far from the optimum the linearisation is poor): it iterates to a quarter of epsilon. The finer
+  // levels start within reach of the optimum and stop at epsilon, which sets the precision.
+  kernels::LkParams first = options_.lk;
+  first.epsilon /= 4;
+  bool first_level = true;
   kernels::LkTemplate t;
   kernels::LkResult r;
   for (int l = levels - 1; l >= 0; --l) {
@@ -92,12 +100,21 @@ bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int lev
     const float lx = px * s, ly = py * s;
     const kernels::LkPlane& a = from.level(l);
     if (!kernels::lk_in_view(a, lx, ly)) return false;
-    kernels::f32_lk_template__generic(a, lx, ly, options_.lk.half_window, scratch_.data(), &t);
+    // A coarse window reaching past the level's edge reads replicated pixels that do not move
+    // with the scene (they dragged points near the edge tens of pixels off): skip that level.
+    const float hw = static_cast<float>(options_.lk.half_window);
+    const bool window_inside = lx >= hw && ly >= hw && lx <= a.width - 1 - hw && ly <= a.height - 1 - hw;
+    if (l > 0 && !window_inside) {
+      dx *= 2, dy *= 2;
+      continue;
+    }
+    template_(a, lx, ly, options_.lk.half_window, scratch_.data(), &t);
     if (t.degenerate && l > 0) {  // a flat coarse level: carry the displacement down
       dx *= 2, dy *= 2;
       continue;
     }
-    iterate_(to.level(l), t, scratch_.data(), lx + dx, ly + dy, options_.lk, &r);
+    iterate_(to.level(l), t, lx + dx, ly + dy, first_level ? first : options_.lk, &r);
+    first_level = false;
     if (r.status == kernels::kLkOutOfView || r.status == kernels::kLkDegenerate) return false;
     dx = r.x - lx, dy = r.y - ly;
     if (l > 0) dx *= 2, dy *= 2;

@@ -101,9 +101,11 @@ class LkTracker {
   ImagePyramid pyramids_[2];
   int prev_ = 0;  // which pyramid holds the previous frame
   bool has_prev_ = false;
-  std::vector<float> scratch_;  // kernels::lk_scratch_floats
-  void (*iterate_)(const kernels::LkPlane&, const kernels::LkTemplate&, const float*, float, float,
-                   const kernels::LkParams&, kernels::LkResult*);
+  std::vector<float> scratch_;  // a resampled template (kernels::lk_template_scratch_floats)
+  // The kernels (runtime/kernels/lk_refine.h): NEON on aarch64, else the generic ones.
+  void (*template_)(const kernels::LkPlane&, float, float, int, float*, kernels::LkTemplate*);
+  void (*iterate_)(const kernels::LkPlane&, const kernels::LkTemplate&, float, float, const kernels::LkParams&,
+                   kernels::LkResult*);
 
   // Live tracks [max_tracks], in creation order.
   int track_count_ = 0;

@@ -27,7 +27,7 @@ xfeat_add_test(test_kernels_winograd SOURCES winograd_test.cc LIBS xfeat_kernels
 # the fine_matcher's linear GEMM and the Lucas–Kanade iterations. Cross builds run it under qemu-aarch64.
 set(_simd_tests blocked_conv_test.cc)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
-  list(APPEND _simd_tests neon_linear_test.cc neon_lk_iterate_test.cc neon_resize_bilinear_test.cc
+  list(APPEND _simd_tests neon_linear_test.cc neon_lk_test.cc neon_resize_bilinear_test.cc
     neon_softmax_heatmap8_test.cc)
 endif()
 xfeat_add_test(test_kernels_simd

@@ -28,7 +28,7 @@ LkTrackerOptions small_options() {
   return o;
 }
 
-TEST(ImagePyramid, LevelsHalveAndReplicateTheBorder) {
+TEST(ImagePyramid, LevelsHalveAndReplicateTheBorder) {  // and a flat frame has no gradient
   image::GrayImage img;
   img.width = 37, img.height = 21;
   img.pixels.assign(37 * 21, 77);
@@ -41,6 +41,11 @@ TEST(ImagePyramid, LevelsHalveAndReplicateTheBorder) {
     EXPECT_EQ(p.height, heights[l]);
     for (int y = -p.pad; y < p.height + p.pad; ++y)
       for (int x = -p.pad; x < p.width + p.pad; ++x) ASSERT_NEAR(p.data[y * p.stride + x], 77.0f, 1e-4f) << l;
+    for (int y = 1 - p.pad; y < p.height + p.pad - 1; ++y)  // the gradients' extent
+      for (int x = 1 - p.pad; x < p.width + p.pad - 1; ++x) {
+        ASSERT_NEAR(p.gx[y * p.stride + x], 0.0f, 1e-4f) << l;
+        ASSERT_NEAR(p.gy[y * p.stride + x], 0.0f, 1e-4f) << l;
+      }
   }
   img.width = 65;
   img.pixels.assign(65 * 21, 0);
@@ -57,7 +62,7 @@ TEST(LkRefine, FindsASubPixelShiftUnderAnExposureChange) {
   ImagePyramid pa(kW, kH, 3, kernels::lk_required_pad(7)), pb(kW, kH, 3, kernels::lk_required_pad(7));
   ASSERT_TRUE(pa.build(image::view_of(a)).is_ok());
   ASSERT_TRUE(pb.build(image::view_of(b)).is_ok());
-  std::vector<float> scratch(kernels::lk_scratch_floats(7));
+  std::vector<float> scratch(kernels::lk_template_scratch_floats(7));
   kernels::LkParams params;
   params.half_window = 7;
   int checked = 0;
@@ -67,7 +72,7 @@ TEST(LkRefine, FindsASubPixelShiftUnderAnExposureChange) {
       kernels::f32_lk_template__generic(pa.level(0), x, y, 7, scratch.data(), &t);
       if (t.degenerate) continue;
       kernels::LkResult r;
-      kernels::f32_lk_iterate__generic(pb.level(0), t, scratch.data(), x, y, params, &r);
+      kernels::f32_lk_iterate__generic(pb.level(0), t, x, y, params, &r);
       EXPECT_EQ(r.status, kernels::kLkConverged);
       EXPECT_NEAR(r.x, x + sx, 0.05) << x << "," << y;
       EXPECT_NEAR(r.y, y + sy, 0.05) << x << "," << y;
@@ -83,12 +88,12 @@ TEST(LkRefine, AFlatTemplateIsDegenerate) {
   flat.pixels.assign(kW * kH, 0);
   ImagePyramid p(kW, kH, 1, kernels::lk_required_pad(10));
   ASSERT_TRUE(p.build(image::view_of(flat)).is_ok());
-  std::vector<float> scratch(kernels::lk_scratch_floats(10));
   kernels::LkTemplate t;
+  std::vector<float> scratch(kernels::lk_template_scratch_floats(10));
   kernels::f32_lk_template__generic(p.level(0), 100.5f, 80.25f, 10, scratch.data(), &t);
   EXPECT_TRUE(t.degenerate);
   kernels::LkResult r;
-  kernels::f32_lk_iterate__generic(p.level(0), t, scratch.data(), 100.5f, 80.25f, kernels::LkParams(), &r);
+  kernels::f32_lk_iterate__generic(p.level(0), t, 100.5f, 80.25f, kernels::LkParams(), &r);
   EXPECT_EQ(r.status, kernels::kLkDegenerate);
   EXPECT_EQ(r.x, 100.5f);
 }

@@ -26,11 +26,13 @@
 //     kernel issues exactly those vfmaq/vmulq (its file is built with -ffp-contract=off) on the
 //     same taps (resize_bilinear_taps.h). Should a compiler contract the generic kernel otherwise,
 //     the two would differ by up to 4 * FLT_EPSILON * sum over the 4 taps of |l_y * l_x * x|.
-//   lk_iterate (f32_lk_iterate__neon_x4): the window sums in four lanes and a scalar row tail, so
-//     each sum differs by rounding; tests/kernels/neon_lk_iterate_test.cc runs both from the same
-//     templates and guesses on a smooth texture and, where the generic kernel converges, requires the
-//     same status and iteration count and positions within 1e-3 level pixels (a typical difference is 1e-5: the sums' rounding moves a
-//     Gauss-Newton step by far less than the convergence epsilon of 0.01).
+//   lk_template, lk_iterate (f32_lk_template__neon_x4, f32_lk_iterate__neon_x4): the window sums
+//     in other orders (lanes, two running sets), so each sum differs by rounding;
+//     tests/kernels/neon_lk_test.cc runs both pairs from the same points and guesses on a smooth
+//     texture: templates agree within 1e-5 relative (sums of both signs relative to the sum of
+//     their terms' magnitudes), and where the generic pair converges, the NEON pair ends with the
+//     same status, positions within 1e-3 level pixels and correlation within 1e-4 (a typical
+//     difference is 1e-5 px: the sums' rounding moves a Gauss-Newton step far less than epsilon).
 //   The matcher's f32_similarity_tile__neon_4x16 (runtime/match/arm/): the convolution bound
 //     with K = 64 and no bias.
 #pragma once
@@ -83,9 +85,11 @@ void f32_resize_bilinear__neon_x4(int c, int in_h, int in_w, const float* in, in
 void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
                                          float ratio_y, float ratio_x, float* out);
 
-// Lucas–Kanade iterations of one point on one level, as f32_lk_iterate__generic: the window's
-// sums four pixels at a time.
-void f32_lk_iterate__neon_x4(const LkPlane& cur, const LkTemplate& t, const float* scratch, float guess_x,
-                             float guess_y, const LkParams& params, LkResult* result);
+// Lucas–Kanade on one point and level, as f32_lk_template__generic and f32_lk_iterate__generic:
+// the window four pixels at a time.
+void f32_lk_template__neon_x4(const LkPlane& prev, float x, float y, int half_window, float* scratch,
+                              LkTemplate* t);
+void f32_lk_iterate__neon_x4(const LkPlane& cur, const LkTemplate& t, float guess_x, float guess_y,
+                             const LkParams& params, LkResult* result);
 
 }  // namespace xfeat::kernels

@@ -14,23 +14,22 @@
 
 namespace xfeat::kernels {
 
-void f32_lk_iterate__generic(const LkPlane& cur, const LkTemplate& t, const float* scratch, float guess_x,
-                             float guess_y, const LkParams& params, LkResult* result) {
-  assert(scratch != nullptr && result != nullptr && t.half_window >= 1);
+void f32_lk_iterate__generic(const LkPlane& cur, const LkTemplate& t, float guess_x, float guess_y,
+                             const LkParams& params, LkResult* result) {
+  assert(result != nullptr && t.half_window >= 1);
   assert(cur.pad >= lk_required_pad(t.half_window));
-  const LkWindow win = lk_window(t, scratch);
-  const int n = win.n, stride = cur.stride;
-  const float *values = win.values, *gx = win.gx, *gy = win.gy;
+  const int n = lk_window_side(t.half_window), stride = cur.stride;
   const float mean = t.mean;
-  lk_iterate(cur, t, guess_x, guess_y, params, [&](const LkSampling& at) {
+  lk_iterate(cur, t, guess_x, guess_y, params, [&](const LkBilinear& at) {
+    const float* top_left = cur.data + at.top_left;
     LkWindowSums s;
     for (int j = 0; j < n; ++j) {
-      const float* r0 = at.top_left + static_cast<ptrdiff_t>(j) * stride;
+      const float* r0 = top_left + static_cast<ptrdiff_t>(j) * stride;
       const float* r1 = r0 + stride;
-      const int k0 = j * n;
+      const ptrdiff_t k0 = static_cast<ptrdiff_t>(j) * t.stride;
       for (int i = 0; i < n; ++i) {
         const float v = at.w00 * r0[i] + at.w01 * r0[i + 1] + at.w10 * r1[i] + at.w11 * r1[i + 1] - mean;
-        s.j += v, s.jj += v * v, s.ij += values[k0 + i] * v, s.gxj += gx[k0 + i] * v, s.gyj += gy[k0 + i] * v;
+        s.j += v, s.jj += v * v, s.ij += t.values[k0 + i] * v, s.gxj += t.gx[k0 + i] * v, s.gyj += t.gy[k0 + i] * v;
       }
     }
     return s;

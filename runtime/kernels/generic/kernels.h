@@ -117,18 +117,22 @@ void f32_linear__generic(int rows, int in_dim, const float* in, int out_dim, con
 // floats apart); out rows are `out_stride` floats apart, not overlapping in.
 void f32_pyramid_down2__generic(int in_h, int in_w, const float* in, int in_stride, float* out, int out_stride);
 
+// Scharr x and y gradients of the h x w plane `in` (readable one pixel beyond every edge), /32 so
+// they are grey levels per pixel; gx and gy are laid out as `in` (rows `stride` floats apart).
+void f32_scharr_gradients__generic(int h, int w, const float* in, int stride, float* gx, float* gy);
+
 // Lucas–Kanade on one pyramid level (runtime/kernels/lk_refine.h), in two steps so that the
 // template is made once per point and level and only the iterations have SIMD variants.
-// f32_lk_template: `prev` around (px, py), bilinearly sampled with a one-pixel border, its Scharr
-// gradients and structure tensor; (px, py) in view (lk_in_view), prev padded by
-// lk_required_pad(half_window); `scratch` holds lk_scratch_floats(half_window) floats and keeps
-// the template for f32_lk_iterate.
-void f32_lk_template__generic(const LkPlane& prev, float px, float py, int half_window, float* scratch,
+// f32_lk_template: the window of `prev` (and its gradient planes) around (x, y), in view
+// (lk_in_view), prev padded by lk_required_pad(half_window); the template points into prev when
+// (x, y) is a pixel, else into `scratch` (lk_template_scratch_floats(half_window) floats).
+void f32_lk_template__generic(const LkPlane& prev, float x, float y, int half_window, float* scratch,
                               LkTemplate* t);
-// f32_lk_iterate: from (guess_x, guess_y) in `cur` (padded alike), each iteration samples the
-// window there and steps by the Gauss-Newton solution of the gain- and bias-compensated residual
-// (cur - mean) * gain - (template - mean). A degenerate template returns at once.
-void f32_lk_iterate__generic(const LkPlane& cur, const LkTemplate& t, const float* scratch, float guess_x,
-                             float guess_y, const LkParams& params, LkResult* result);
+// f32_lk_iterate: from (guess_x, guess_y) in `cur` (padded alike), where the template's centre
+// pixel is first guessed, each iteration samples the window there and steps by the Gauss-Newton
+// solution of the gain- and bias-compensated residual (cur - mean) * gain - (template - mean).
+// A degenerate template returns at once.
+void f32_lk_iterate__generic(const LkPlane& cur, const LkTemplate& t, float guess_x, float guess_y,
+                             const LkParams& params, LkResult* result);
 
 }  // namespace xfeat::kernels

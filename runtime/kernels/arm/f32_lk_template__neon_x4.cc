@@ -1,0 +1,97 @@
+// NEON Lucas–Kanade template, as f32_lk_template__generic: the resampling and the window's sums
+// four pixels at a time over whole rows of vectors (lk_window_row), the pixels past the window
+// masked to zero, the sums in float lanes added up in double at the end. Differs from the generic
+// kernel's double sums by rounding: tested against it (tests/kernels/neon_lk_test.cc).
+#include <arm_neon.h>
+
+#include <cassert>
+#include <cstddef>
+
+#include "runtime/kernels/arm/kernels_neon.h"
+
+namespace xfeat::kernels {
+namespace {
+
+inline float32x4_t and_mask(float32x4_t v, uint32x4_t mask) {
+  return vreinterpretq_f32_u32(vandq_u32(vreinterpretq_u32_f32(v), mask));
+}
+
+inline double sum_lanes(float32x4_t v) {
+  return (double(vgetq_lane_f32(v, 0)) + vgetq_lane_f32(v, 1)) + (double(vgetq_lane_f32(v, 2)) + vgetq_lane_f32(v, 3));
+}
+
+struct Weights {
+  float32x4_t w00, w01, w10, w11;
+};
+
+// Four pixels of a plane at r0 (row y) and r0 + stride (row y + 1), bilinearly: two independent
+// halves, for the in-order A53.
+inline float32x4_t bilinear(const float* r0, ptrdiff_t stride, const Weights& w) {
+  const float32x4_t upper = vfmaq_f32(vmulq_f32(w.w00, vld1q_f32(r0)), w.w01, vld1q_f32(r0 + 1));
+  const float32x4_t lower = vfmaq_f32(vmulq_f32(w.w10, vld1q_f32(r0 + stride)), w.w11, vld1q_f32(r0 + stride + 1));
+  return vaddq_f32(upper, lower);
+}
+
+}  // namespace
+
+void f32_lk_template__neon_x4(const LkPlane& prev, float x, float y, int half_window, float* scratch,
+                              LkTemplate* t) {
+  assert(half_window >= 1 && t != nullptr && prev.gx != nullptr && prev.gy != nullptr);
+  assert(prev.pad >= lk_required_pad(half_window) && lk_in_view(prev, x, y));
+  const int n = lk_window_side(half_window), row = lk_window_row(half_window);
+  const float lane_index[4] = {0, 1, 2, 3};
+  const uint32x4_t all = vdupq_n_u32(~0u);
+  const uint32x4_t last = vcltq_f32(vld1q_f32(lane_index), vdupq_n_f32(static_cast<float>(n - (row - 4))));
+  const LkBilinear b = lk_bilinear(prev, x, y, half_window);
+  if (b.w00 == 1.0f) {  // on a pixel
+    t->values = prev.data + b.top_left, t->gx = prev.gx + b.top_left, t->gy = prev.gy + b.top_left;
+    t->stride = prev.stride;
+  } else {
+    assert(scratch != nullptr);
+    const Weights w{vdupq_n_f32(b.w00), vdupq_n_f32(b.w01), vdupq_n_f32(b.w10), vdupq_n_f32(b.w11)};
+    const ptrdiff_t stride = prev.stride;
+    float* values = scratch;
+    float* gx = values + n * row;
+    float* gy = gx + n * row;
+    // Locals, and the three samples before their stores: stores through float* may alias the
+    // planes and `prev`, which would otherwise reload the pointers and serialise the chains.
+    const float *data = prev.data + b.top_left, *plane_gx = prev.gx + b.top_left, *plane_gy = prev.gy + b.top_left;
+    for (int j = 0, k = 0; j < n; ++j) {
+      const ptrdiff_t r = j * stride;
+      for (int i = 0; i < row; i += 4, k += 4) {
+        const uint32x4_t mask = i + 4 == row ? last : all;
+        const float32x4_t v = bilinear(data + r + i, stride, w), dx = bilinear(plane_gx + r + i, stride, w);
+        const float32x4_t dy = bilinear(plane_gy + r + i, stride, w);
+        vst1q_f32(values + k, and_mask(v, mask));
+        vst1q_f32(gx + k, and_mask(dx, mask));
+        vst1q_f32(gy + k, and_mask(dy, mask));
+      }
+    }
+    t->values = values, t->gx = gx, t->gy = gy, t->stride = row;
+  }
+  const float *values = t->values, *gx = t->gx, *gy = t->gy;
+  const ptrdiff_t stride = t->stride;
+  const float shift = values[half_window * stride + half_window];
+  const float32x4_t vshift = vdupq_n_f32(shift), zero = vdupq_n_f32(0);
+  float32x4_t a11 = zero, a12 = zero, a22 = zero, sgx = zero, sgy = zero, sv = zero, svv = zero, sgxv = zero,
+              sgyv = zero;
+  for (int j = 0; j < n; ++j) {
+    const ptrdiff_t r = j * stride;
+    for (int i = 0; i < row; i += 4) {
+      const uint32x4_t mask = i + 4 == row ? last : all;
+      const float32x4_t v = and_mask(vsubq_f32(vld1q_f32(values + r + i), vshift), mask);
+      const float32x4_t dx = and_mask(vld1q_f32(gx + r + i), mask);
+      const float32x4_t dy = and_mask(vld1q_f32(gy + r + i), mask);
+      a11 = vfmaq_f32(a11, dx, dx), a12 = vfmaq_f32(a12, dx, dy), a22 = vfmaq_f32(a22, dy, dy);
+      sgx = vaddq_f32(sgx, dx), sgy = vaddq_f32(sgy, dy);
+      sv = vaddq_f32(sv, v), svv = vfmaq_f32(svv, v, v);
+      sgxv = vfmaq_f32(sgxv, dx, v), sgyv = vfmaq_f32(sgyv, dy, v);
+    }
+  }
+  LkTemplateSums s;
+  s.a11 = sum_lanes(a11), s.a12 = sum_lanes(a12), s.a22 = sum_lanes(a22), s.gx = sum_lanes(sgx), s.gy = sum_lanes(sgy);
+  s.v = sum_lanes(sv), s.vv = sum_lanes(svv), s.gxv = sum_lanes(sgxv), s.gyv = sum_lanes(sgyv);
+  lk_template_from_sums(half_window, shift, s, t);
+}
+
+}  // namespace xfeat::kernels
