@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 
@@ -132,6 +133,24 @@ inline LkBilinear lk_bilinear(const LkPlane& plane, float x, float y, int half_w
   return LkBilinear{static_cast<ptrdiff_t>(static_cast<int>(fy0) - half_window) * plane.stride +
                         (static_cast<int>(fx0) - half_window),
                     (1 - ax) * (1 - ay), ax * (1 - ay), (1 - ax) * ay, ax * ay};
+}
+
+// Where every f32_lk_template variant starts: a point on a pixel (bilinear weights 1, 0, 0, 0)
+// has its template pointed at the planes, and true is returned; otherwise at `scratch`, where the
+// variant resamples the window's three arrays (rows of lk_window_row floats), and false.
+inline bool lk_template_window(const LkPlane& prev, const LkBilinear& b, int half_window, float* scratch,
+                               LkTemplate* t) {
+  assert(half_window >= 1 && t != nullptr && prev.gx != nullptr && prev.gy != nullptr);
+  assert(prev.pad >= lk_required_pad(half_window));
+  if (b.w00 == 1.0f) {
+    t->values = prev.data + b.top_left, t->gx = prev.gx + b.top_left, t->gy = prev.gy + b.top_left;
+    t->stride = prev.stride;
+    return true;
+  }
+  assert(scratch != nullptr);
+  const int size = lk_window_side(half_window) * lk_window_row(half_window);
+  t->values = scratch, t->gx = scratch + size, t->gy = scratch + 2 * size, t->stride = lk_window_row(half_window);
+  return false;
 }
 
 // The iteration loop every f32_lk_iterate variant shares (generic/f32_lk_iterate.cc documents

@@ -36,23 +36,16 @@ inline float32x4_t bilinear(const float* r0, ptrdiff_t stride, const Weights& w)
 
 void f32_lk_template__neon_x4(const LkPlane& prev, float x, float y, int half_window, float* scratch,
                               LkTemplate* t) {
-  assert(half_window >= 1 && t != nullptr && prev.gx != nullptr && prev.gy != nullptr);
-  assert(prev.pad >= lk_required_pad(half_window) && lk_in_view(prev, x, y));
+  assert(lk_in_view(prev, x, y));
   const int n = lk_window_side(half_window), row = lk_window_row(half_window);
   const float lane_index[4] = {0, 1, 2, 3};
   const uint32x4_t all = vdupq_n_u32(~0u);
   const uint32x4_t last = vcltq_f32(vld1q_f32(lane_index), vdupq_n_f32(static_cast<float>(n - (row - 4))));
   const LkBilinear b = lk_bilinear(prev, x, y, half_window);
-  if (b.w00 == 1.0f) {  // on a pixel
-    t->values = prev.data + b.top_left, t->gx = prev.gx + b.top_left, t->gy = prev.gy + b.top_left;
-    t->stride = prev.stride;
-  } else {
-    assert(scratch != nullptr);
+  if (!lk_template_window(prev, b, half_window, scratch, t)) {
     const Weights w{vdupq_n_f32(b.w00), vdupq_n_f32(b.w01), vdupq_n_f32(b.w10), vdupq_n_f32(b.w11)};
     const ptrdiff_t stride = prev.stride;
-    float* values = scratch;
-    float* gx = values + n * row;
-    float* gy = gx + n * row;
+    float *values = scratch, *gx = scratch + n * row, *gy = scratch + 2 * n * row;
     // Locals, and the three samples before their stores: stores through float* may alias the
     // planes and `prev`, which would otherwise reload the pointers and serialise the chains.
     const float *data = prev.data + b.top_left, *plane_gx = prev.gx + b.top_left, *plane_gy = prev.gy + b.top_left;
@@ -67,7 +60,6 @@ void f32_lk_template__neon_x4(const LkPlane& prev, float x, float y, int half_wi
         vst1q_f32(gy + k, and_mask(dy, mask));
       }
     }
-    t->values = values, t->gx = gx, t->gy = gy, t->stride = row;
   }
   const float *values = t->values, *gx = t->gx, *gy = t->gy;
   const ptrdiff_t stride = t->stride;

@@ -24,24 +24,15 @@ void resample_row(const float* plane, ptrdiff_t top_left, int stride, int j, int
 
 void f32_lk_template__generic(const LkPlane& prev, float x, float y, int half_window, float* scratch,
                               LkTemplate* t) {
-  assert(half_window >= 1 && t != nullptr && prev.gx != nullptr && prev.gy != nullptr);
-  assert(prev.pad >= lk_required_pad(half_window) && lk_in_view(prev, x, y));
+  assert(lk_in_view(prev, x, y));
   const int n = lk_window_side(half_window), row = lk_window_row(half_window);
   const LkBilinear b = lk_bilinear(prev, x, y, half_window);
-  if (b.w00 == 1.0f) {  // on a pixel
-    t->values = prev.data + b.top_left, t->gx = prev.gx + b.top_left, t->gy = prev.gy + b.top_left;
-    t->stride = prev.stride;
-  } else {
-    assert(scratch != nullptr);
-    float* values = scratch;
-    float* gx = values + n * row;
-    float* gy = gx + n * row;
+  if (!lk_template_window(prev, b, half_window, scratch, t)) {
     for (int j = 0; j < n; ++j) {
-      resample_row(prev.data, b.top_left, prev.stride, j, n, row, b, values + j * row);
-      resample_row(prev.gx, b.top_left, prev.stride, j, n, row, b, gx + j * row);
-      resample_row(prev.gy, b.top_left, prev.stride, j, n, row, b, gy + j * row);
+      resample_row(prev.data, b.top_left, prev.stride, j, n, row, b, scratch + j * row);
+      resample_row(prev.gx, b.top_left, prev.stride, j, n, row, b, scratch + (n + j) * row);
+      resample_row(prev.gy, b.top_left, prev.stride, j, n, row, b, scratch + (2 * n + j) * row);
     }
-    t->values = values, t->gx = gx, t->gy = gy, t->stride = row;
   }
   const float shift = t->values[static_cast<ptrdiff_t>(half_window) * t->stride + half_window];
   LkTemplateSums s;
