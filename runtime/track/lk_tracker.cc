@@ -101,7 +101,7 @@ bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int lev
     const kernels::LkPlane& a = from.level(l);
     if (!kernels::lk_in_view(a, lx, ly)) return false;
     // A coarse window reaching past the level's edge reads replicated pixels that do not move
-    // with the scene (they dragged points near the edge tens of pixels off): skip that level.
+    // with the scene (as the finest level's border_px avoids): skip that level.
     const float hw = static_cast<float>(options_.lk.half_window);
     const bool window_inside = lx >= hw && ly >= hw && lx <= a.width - 1 - hw && ly <= a.height - 1 - hw;
     if (l > 0 && !window_inside) {
