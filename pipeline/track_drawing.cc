@@ -1,7 +1,8 @@
 #include "pipeline/track_drawing.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <utility>
 
 #include "platform/io/image_file.h"
 
@@ -14,34 +15,41 @@ constexpr uint8_t kTrail[3] = {250, 200, 40};
 
 }  // namespace
 
-void TrackDrawing::dot(int x, int y, const uint8_t rgb[3]) {
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int px = x + dx, py = y + dy;
-      if (px < 0 || py < 0 || px >= w_ || py >= h_) continue;
-      uint8_t* p = &rgb_[3 * (static_cast<size_t>(py) * w_ + px)];
-      p[0] = rgb[0], p[1] = rgb[1], p[2] = rgb[2];
-    }
+void TrackDrawing::blend(int x, int y, const uint8_t rgb[3], float coverage) {
+  if (x < 0 || y < 0 || x >= w_ || y >= h_ || !(coverage > 0)) return;
+  const float a = std::min(coverage, 1.0f);
+  uint8_t* p = &rgb_[3 * (static_cast<size_t>(y) * w_ + x)];
+  for (int c = 0; c < 3; ++c) p[c] = static_cast<uint8_t>(std::lround(p[c] + a * (rgb[c] - p[c])));
 }
 
-void TrackDrawing::line(int x0, int y0, int x1, int y1, const uint8_t rgb[3]) {
-  // Bresenham; segments are short (one frame of motion), so clipping per pixel is cheap enough.
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-  int err = dx + dy;
-  for (int guard = 0; guard < 4 * (w_ + h_); ++guard) {
-    if (x0 >= 0 && y0 >= 0 && x0 < w_ && y0 < h_) {
-      uint8_t* p = &rgb_[3 * (static_cast<size_t>(y0) * w_ + x0)];
-      p[0] = rgb[0], p[1] = rgb[1], p[2] = rgb[2];
-    }
-    if (x0 == x1 && y0 == y1) break;
-    const int e2 = 2 * err;
-    if (e2 >= dy) err += dy, x0 += sx;
-    if (e2 <= dx) err += dx, y0 += sy;
+// A disc of radius 1.5 px about (x, y), its edge ramped over one pixel.
+void TrackDrawing::dot(float x, float y, const uint8_t rgb[3]) {
+  for (int py = static_cast<int>(std::floor(y)) - 2; py <= static_cast<int>(std::floor(y)) + 3; ++py)
+    for (int px = static_cast<int>(std::floor(x)) - 2; px <= static_cast<int>(std::floor(x)) + 3; ++px)
+      blend(px, py, rgb, 2.0f - std::hypot(px - x, py - y));
+}
+
+// Xiaolin Wu's line between sub-pixel endpoints: one step per pixel along the major axis, each
+// step's intensity split between the two pixels the line passes between.
+void TrackDrawing::line(float x0, float y0, float x1, float y1, const uint8_t rgb[3]) {
+  const bool steep = std::fabs(y1 - y0) > std::fabs(x1 - x0);
+  if (steep) std::swap(x0, y0), std::swap(x1, y1);
+  if (x0 > x1) std::swap(x0, x1), std::swap(y0, y1);
+  const float gradient = x1 - x0 > 1e-6f ? (y1 - y0) / (x1 - x0) : 0.0f;
+  const auto plot = [&](int major, int minor, float coverage) {
+    steep ? blend(minor, major, rgb, coverage) : blend(major, minor, rgb, coverage);
+  };
+  // Segments are one frame of motion; a long one (a jump) is bounded by the frame.
+  const float first = std::max(std::ceil(x0), -1.0f), last = std::min(std::floor(x1), static_cast<float>(w_ + h_));
+  for (float x = first; x <= last; ++x) {
+    const float y = y0 + gradient * (x - x0), floor_y = std::floor(y);
+    const int major = static_cast<int>(x), minor = static_cast<int>(floor_y);
+    plot(major, minor, 1.0f - (y - floor_y));
+    plot(major, minor + 1, y - floor_y);
   }
 }
 
-Status TrackDrawing::draw_and_write(const image::GrayView& frame, const TrackFrame& tracks, const std::string& path) {
+const std::vector<uint8_t>& TrackDrawing::draw(const image::GrayView& frame, const TrackFrame& tracks) {
   w_ = frame.width;
   h_ = frame.height;
   rgb_.resize(static_cast<size_t>(w_) * h_ * 3);
@@ -64,15 +72,18 @@ Status TrackDrawing::draw_and_write(const image::GrayView& frame, const TrackFra
     }
     trail.x[trail.length] = t.x, trail.y[trail.length] = t.y, ++trail.length;
     trail.last_frame = tracks.frame;
-    for (int k = 1; k < trail.length; ++k)
-      line(std::lround(trail.x[k - 1]), std::lround(trail.y[k - 1]), std::lround(trail.x[k]), std::lround(trail.y[k]),
-           kTrail);
-    dot(std::lround(t.x), std::lround(t.y), t.inlier ? kInlier : kOutlier);
+    for (int k = 1; k < trail.length; ++k) line(trail.x[k - 1], trail.y[k - 1], trail.x[k], trail.y[k], kTrail);
+    dot(t.x, t.y, t.inlier ? kInlier : kOutlier);
   }
   // Forget tracks that were not matched this frame: their ids never come back.
   for (auto it = trails_.begin(); it != trails_.end();)
     it = it->second.last_frame == tracks.frame ? std::next(it) : trails_.erase(it);
 
+  return rgb_;
+}
+
+Status TrackDrawing::draw_and_write(const image::GrayView& frame, const TrackFrame& tracks, const std::string& path) {
+  draw(frame, tracks);
   return io::write_png_rgb(path, rgb_.data(), w_, h_);
 }
 

@@ -55,7 +55,7 @@ endfunction()
 # codegen, planner and the fuzzers test the host generator, which cross builds do not build.
 # python: the module is a host build's (python/CMakeLists.txt). public_headers: the installed API.
 set(_host_only codegen planner fuzz python)
-foreach(area codegen planner kernels postprocess image runtime match star track stream capture platform view golden cli fuzz
+foreach(area codegen planner kernels postprocess image runtime match star track pipeline stream capture platform view golden cli fuzz
     python public_headers)
   if(CMAKE_CROSSCOMPILING AND area IN_LIST _host_only)
     continue()

@@ -30,7 +30,8 @@ struct LkTrackerOptions {
   // is good, further steps mostly follow noise).
   LkRefineParams lk{/*half_window: 15x15*/ 7, /*max_iterations*/ 20, /*epsilon px*/ 0.1f};
   float min_eigenvalue = 0.25f;   // (grey level / px)^2 per pixel: weaker templates do not track
-  float min_correlation = 0.7f;   // patch correlation (gain/bias invariant) a refined point must keep
+  float min_correlation = 0.7f;   // patch correlation (gain/bias invariant) a refined point must
+                                  // keep on every level
   float max_fb_error_px = 0.5f;   // forward-backward: the backward refinement must return this close
   int fb_levels = 2;              // pyramid levels of the backward refinement (1: ~60 fewer tracks
                                   // a frame on the hard dev set)

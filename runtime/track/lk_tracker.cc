@@ -100,14 +100,6 @@ bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int lev
     const float lx = px * s, ly = py * s;
     const kernels::LkPlane& a = from.level(l);
     if (!kernels::lk_in_view(a, lx, ly)) return false;
-    // A coarse window reaching past the level's edge reads replicated pixels that do not move
-    // with the scene (as the finest level's border_px avoids): skip that level.
-    const float hw = static_cast<float>(options_.lk.half_window);
-    const bool window_inside = lx >= hw && ly >= hw && lx <= a.width - 1 - hw && ly <= a.height - 1 - hw;
-    if (l > 0 && !window_inside) {
-      dx *= 2, dy *= 2;
-      continue;
-    }
     template_(a, lx, ly, options_.lk.half_window, scratch_.data(), &t);
     if (t.degenerate && l > 0) {  // a flat coarse level: carry the displacement down
       dx *= 2, dy *= 2;
@@ -116,11 +108,14 @@ bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int lev
     iterate_(to.level(l), t, lx + dx, ly + dy, first_level ? first : options_.lk, &r);
     first_level = false;
     if (r.status == kernels::kLkOutOfView || r.status == kernels::kLkDegenerate) return false;
+    // A level that ends on a patch unlike the template converged elsewhere (a neighbouring
+    // minimum): the finer levels would only refine the mistake.
+    if (!(r.correlation >= options_.min_correlation)) return false;
     dx = r.x - lx, dy = r.y - ly;
     if (l > 0) dx *= 2, dy *= 2;
   }
   *qx = px + dx, *qy = py + dy;
-  return inside(to, *qx, *qy) && t.min_eigenvalue >= options_.min_eigenvalue && r.correlation >= options_.min_correlation;
+  return inside(to, *qx, *qy) && t.min_eigenvalue >= options_.min_eigenvalue;
 }
 
 bool LkTracker::inside(const ImagePyramid& frame, float x, float y) const {

@@ -7,8 +7,9 @@
 //  2. Refinement: pyramidal Lucas–Kanade (image_pyramid.h, kernels::f32_lk_*: bilinear sampling,
 //     gain/bias-compensated residual) from the previous frame to this one, starting at the
 //     prediction; a track ends unless it converges in view with a well-conditioned template
-//     (smallest structure-tensor eigenvalue) at least border_px inside the frame, its patch correlates with the previous one and the
-//     backward refinement returns within max_fb_error_px of where it started.
+//     (smallest structure-tensor eigenvalue) at least border_px inside the frame, its patch
+//     correlates with the previous one on every level and the backward refinement returns within
+//     max_fb_error_px of where it started.
 //  3. Recovery: when fewer than recovery_fraction of the tracks survive (fast motion, a cut), the
 //     tracks' descriptors are matched to this frame's keypoints (MnnMatcher, the global match of
 //     the mnn tracker), a RANSAC homography of those matches becomes the prediction and the lost
