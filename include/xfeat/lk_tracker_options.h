@@ -24,11 +24,14 @@ struct LkTrackerOptions {
   // Pyramid levels: 2 halvings reach about 4x the window beyond the motion prediction; each level
   // costs every track one more refinement.
   int levels = 3;
-  // A step under 0.1 px ends the finest level (coarse levels: 0.2 px). Measured on the dev sets
-  // against 0.01 px: 2.9 instead of 4.2 iterations per level, and no less precise (98.0 -> 99.0%
-  // within 1 px on the normal set, 91.8 -> 94.4% on the hard one: once the motion prediction
-  // is good, further steps mostly follow noise).
+  // A step under 0.1 px ends a level (the first level of a refinement, which starts from the
+  // prediction: under 0.025 px). Measured on the dev sets against 0.01 px everywhere: fewer
+  // iterations and no less precise (98.0 -> 99.0% within 1 px on the normal set, 91.8 -> 94.6% on
+  // the hard one: once the motion prediction is good, further steps mostly follow noise).
   LkRefineParams lk{/*half_window: 15x15*/ 7, /*max_iterations*/ 20, /*epsilon px*/ 0.1f};
+  // The window on the coarser levels (<= lk.half_window): they only have to land within the finest
+  // level's reach, and 11x11 costs 45% less than 15x15 (measured no less precise on the dev sets).
+  int coarse_half_window = 5;
   float min_eigenvalue = 0.25f;   // (grey level / px)^2 per pixel: weaker templates do not track
   float min_correlation = 0.7f;   // patch correlation (gain/bias invariant) a refined point must
                                   // keep on every level

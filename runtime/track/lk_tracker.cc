@@ -62,6 +62,7 @@ LkTracker::LkTracker(const LkTrackerOptions& options)
   options_.capacity = std::max(options_.capacity, 0);
   options_.max_tracks = std::clamp(options_.max_tracks, 0, options_.capacity);
   options_.lk.half_window = std::max(options_.lk.half_window, 1);
+  options_.coarse_half_window = std::clamp(options_.coarse_half_window, 1, options_.lk.half_window);
   scratch_.resize(kernels::lk_template_scratch_floats(options_.lk.half_window));
   const size_t tracks = static_cast<size_t>(options_.max_tracks);
   x_.resize(tracks), y_.resize(tracks), new_x_.resize(tracks), new_y_.resize(tracks);
@@ -100,7 +101,7 @@ bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int lev
     const float lx = px * s, ly = py * s;
     const kernels::LkPlane& a = from.level(l);
     if (!kernels::lk_in_view(a, lx, ly)) return false;
-    template_(a, lx, ly, options_.lk.half_window, scratch_.data(), &t);
+    template_(a, lx, ly, l > 0 ? options_.coarse_half_window : options_.lk.half_window, scratch_.data(), &t);
     if (t.degenerate && l > 0) {  // a flat coarse level: carry the displacement down
       dx *= 2, dy *= 2;
       continue;
