@@ -1,6 +1,6 @@
 // NEON Lucas–Kanade template, as f32_lk_template__generic: the resampling and the window's sums
-// four pixels at a time over whole rows of vectors (lk_window_row), the pixels past the window
-// masked to zero, the sums in float lanes added up in double at the end. Differs from the generic
+// in one pass, four pixels at a time over whole rows of vectors (lk_window_row), the pixels past
+// the window masked to zero, the sums in float lanes added up in double at the end. Differs from the generic
 // kernel's double sums by rounding: tested against it (tests/kernels/neon_lk_test.cc).
 #include <arm_neon.h>
 
@@ -42,42 +42,49 @@ void f32_lk_template__neon_x4(const LkPlane& prev, float x, float y, int half_wi
   const uint32x4_t all = vdupq_n_u32(~0u);
   const uint32x4_t last = vcltq_f32(vld1q_f32(lane_index), vdupq_n_f32(static_cast<float>(n - (row - 4))));
   const LkBilinear b = lk_bilinear(prev, x, y, half_window);
-  if (!lk_template_window(prev, b, half_window, scratch, t)) {
+  const bool in_place = lk_template_window(prev, b, half_window, scratch, t);
+  const float *values = t->values, *gx = t->gx, *gy = t->gy;
+  const ptrdiff_t stride = t->stride;
+  // The centre pixel's value, as the resampling below computes it.
+  const float* centre = prev.data + b.top_left + half_window * static_cast<ptrdiff_t>(prev.stride) + half_window;
+  const float shift = in_place ? *centre
+                               : (b.w00 * centre[0] + b.w01 * centre[1]) + (b.w10 * centre[prev.stride] +
+                                                                             b.w11 * centre[prev.stride + 1]);
+  const float32x4_t vshift = vdupq_n_f32(shift), zero = vdupq_n_f32(0);
+  float32x4_t a11 = zero, a12 = zero, a22 = zero, sgx = zero, sgy = zero, sv = zero, svv = zero, sgxv = zero,
+              sgyv = zero;
+  const auto accumulate = [&](float32x4_t v, float32x4_t dx, float32x4_t dy) {
+    a11 = vfmaq_f32(a11, dx, dx), a12 = vfmaq_f32(a12, dx, dy), a22 = vfmaq_f32(a22, dy, dy);
+    sgx = vaddq_f32(sgx, dx), sgy = vaddq_f32(sgy, dy);
+    sv = vaddq_f32(sv, v), svv = vfmaq_f32(svv, v, v);
+    sgxv = vfmaq_f32(sgxv, dx, v), sgyv = vfmaq_f32(sgyv, dy, v);
+  };
+  if (in_place) {
+    for (int j = 0; j < n; ++j) {
+      const ptrdiff_t r = j * stride;
+      for (int i = 0; i < row; i += 4) {
+        const uint32x4_t mask = i + 4 == row ? last : all;
+        accumulate(and_mask(vsubq_f32(vld1q_f32(values + r + i), vshift), mask), and_mask(vld1q_f32(gx + r + i), mask),
+                   and_mask(vld1q_f32(gy + r + i), mask));
+      }
+    }
+  } else {  // resampled into scratch and summed in one pass
     const Weights w{vdupq_n_f32(b.w00), vdupq_n_f32(b.w01), vdupq_n_f32(b.w10), vdupq_n_f32(b.w11)};
-    const ptrdiff_t stride = prev.stride;
-    float *values = scratch, *gx = scratch + n * row, *gy = scratch + 2 * n * row;
+    const ptrdiff_t plane_stride = prev.stride;
+    float *out_values = scratch, *out_gx = scratch + n * row, *out_gy = scratch + 2 * n * row;
     // Locals, and the three samples before their stores: stores through float* may alias the
     // planes and `prev`, which would otherwise reload the pointers and serialise the chains.
     const float *data = prev.data + b.top_left, *plane_gx = prev.gx + b.top_left, *plane_gy = prev.gy + b.top_left;
     for (int j = 0, k = 0; j < n; ++j) {
-      const ptrdiff_t r = j * stride;
+      const ptrdiff_t r = j * plane_stride;
       for (int i = 0; i < row; i += 4, k += 4) {
         const uint32x4_t mask = i + 4 == row ? last : all;
-        const float32x4_t v = bilinear(data + r + i, stride, w), dx = bilinear(plane_gx + r + i, stride, w);
-        const float32x4_t dy = bilinear(plane_gy + r + i, stride, w);
-        vst1q_f32(values + k, and_mask(v, mask));
-        vst1q_f32(gx + k, and_mask(dx, mask));
-        vst1q_f32(gy + k, and_mask(dy, mask));
+        const float32x4_t v = and_mask(bilinear(data + r + i, plane_stride, w), mask);
+        const float32x4_t dx = and_mask(bilinear(plane_gx + r + i, plane_stride, w), mask);
+        const float32x4_t dy = and_mask(bilinear(plane_gy + r + i, plane_stride, w), mask);
+        vst1q_f32(out_values + k, v), vst1q_f32(out_gx + k, dx), vst1q_f32(out_gy + k, dy);
+        accumulate(and_mask(vsubq_f32(v, vshift), mask), dx, dy);
       }
-    }
-  }
-  const float *values = t->values, *gx = t->gx, *gy = t->gy;
-  const ptrdiff_t stride = t->stride;
-  const float shift = values[half_window * stride + half_window];
-  const float32x4_t vshift = vdupq_n_f32(shift), zero = vdupq_n_f32(0);
-  float32x4_t a11 = zero, a12 = zero, a22 = zero, sgx = zero, sgy = zero, sv = zero, svv = zero, sgxv = zero,
-              sgyv = zero;
-  for (int j = 0; j < n; ++j) {
-    const ptrdiff_t r = j * stride;
-    for (int i = 0; i < row; i += 4) {
-      const uint32x4_t mask = i + 4 == row ? last : all;
-      const float32x4_t v = and_mask(vsubq_f32(vld1q_f32(values + r + i), vshift), mask);
-      const float32x4_t dx = and_mask(vld1q_f32(gx + r + i), mask);
-      const float32x4_t dy = and_mask(vld1q_f32(gy + r + i), mask);
-      a11 = vfmaq_f32(a11, dx, dx), a12 = vfmaq_f32(a12, dx, dy), a22 = vfmaq_f32(a22, dy, dy);
-      sgx = vaddq_f32(sgx, dx), sgy = vaddq_f32(sgy, dy);
-      sv = vaddq_f32(sv, v), svv = vfmaq_f32(svv, v, v);
-      sgxv = vfmaq_f32(sgxv, dx, v), sgyv = vfmaq_f32(sgyv, dy, v);
     }
   }
   LkTemplateSums s;
