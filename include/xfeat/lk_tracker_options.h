@@ -26,7 +26,7 @@ struct LkTrackerOptions {
   int levels = 3;
   // A step under 0.1 px ends a level (the first level of a refinement, which starts from the
   // prediction: under 0.025 px). Measured on the dev sets against 0.01 px everywhere: fewer
-  // iterations and no less precise (98.0 -> 99.0% within 1 px on the normal set, 91.8 -> 94.6% on
+  // iterations and no less precise (98.0 -> 98.8% within 1 px on the normal set, 91.8 -> 94.2% on
   // the hard one: once the motion prediction is good, further steps mostly follow noise).
   LkRefineParams lk{/*half_window: 15x15*/ 7, /*max_iterations*/ 20, /*epsilon px*/ 0.1f};
   // The window on the coarser levels (<= lk.half_window): they only have to land within the finest
