@@ -18,16 +18,16 @@
 #include <cstddef>
 
 #include "xfeat/features.h"
+#include "runtime/match/x86/avx512_tile_lanes.h"
 #include "runtime/match/x86/f32_similarity_tile_avx512.h"
 
 namespace xfeat {
 namespace {
 
-constexpr int kRows = 8;
-constexpr int kVectorFloats = 16;
-constexpr int kCols = 2 * kVectorFloats;
-
-__mmask16 lanes(int n) { return static_cast<__mmask16>(n >= kVectorFloats ? 0xffff : n <= 0 ? 0 : (1u << n) - 1); }
+using avx512_tile::kCols;
+using avx512_tile::kRows;
+using avx512_tile::kVectorFloats;
+using avx512_tile::lanes;
 
 // _mm512_max_ps's undefined pass-through operand trips GCC 12's -Wmaybe-uninitialized.
 inline __m512 max16(__m512 a, __m512 b) { return _mm512_maskz_max_ps(0xffff, a, b); }

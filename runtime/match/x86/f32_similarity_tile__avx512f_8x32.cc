@@ -18,16 +18,16 @@
 #include <cassert>
 #include <cstddef>
 
+#include "runtime/match/x86/avx512_tile_lanes.h"
 #include "xfeat/features.h"
 
 namespace xfeat {
 namespace {
 
-constexpr int kRows = 8;
-constexpr int kVectorFloats = 16;
-constexpr int kCols = 2 * kVectorFloats;
-
-__mmask16 lanes(int n) { return static_cast<__mmask16>(n >= kVectorFloats ? 0xffff : n <= 0 ? 0 : (1u << n) - 1); }
+using avx512_tile::kCols;
+using avx512_tile::kRows;
+using avx512_tile::kVectorFloats;
+using avx512_tile::lanes;
 
 // 8 rows x the columns of masks m0, m1 (all 32 for a full tile).
 void tile_8x32(const float* const a[kRows], const float* b_t, size_t b_t_stride, __mmask16 m0, __mmask16 m1,
