@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "runtime/kernels/generic/kernels.h"
+#include "runtime/track/begin_track_frame.h"
 #if defined(__aarch64__)
 #include "runtime/kernels/arm/kernels_neon.h"
 #endif
@@ -287,15 +288,7 @@ void LkTracker::start_tracks(const Features& current) {
 }
 
 Status LkTracker::update(const Features& current, const image::GrayView& frame, TrackFrame* out) {
-  if (out == nullptr) return Status::error("LkTracker::update: no output");
-  out->count = 0;
-  out->has_homography = false;
-  out->has_confidence = false;
-  std::fill(out->homography, out->homography + 9, 0.0);
-  if (out->capacity() < options_.capacity) {
-    return Status::error("LkTracker::update: output holds %d points, tracker capacity %d", out->capacity(),
-                         options_.capacity);
-  }
+  if (Status s = begin_track_frame("LkTracker::update", options_.capacity, out); !s) return s;
   if (current.count < 0 || current.count > current.capacity() || current.count > options_.capacity) {
     return Status::error("LkTracker: the frame has %d keypoints, tracker capacity %d", current.count,
                          options_.capacity);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "runtime/track/begin_track_frame.h"
 #include "runtime/track/geometric_verifier.h"
 
 namespace xfeat {
@@ -120,16 +121,7 @@ Status Tracker::verify(int n, TrackFrame* out) {
 }
 
 Status Tracker::begin_update(TrackFrame* out) {
-  if (out == nullptr) return Status::error("Tracker::update: no output");
-  out->count = 0;
-  out->has_homography = false;
-  out->has_confidence = false;
-  std::fill(out->homography, out->homography + 9, 0.0);
-  if (out->capacity() < options_.capacity) {
-    return Status::error("Tracker::update: output holds %d points, tracker capacity %d", out->capacity(),
-                         options_.capacity);
-  }
-  return Status::ok();
+  return begin_track_frame("Tracker::update", options_.capacity, out);
 }
 
 Status Tracker::update(const Features& current, TrackFrame* out) {
