@@ -263,7 +263,7 @@ int bench_command(int argc, char** argv) {
     Tracker tracker(TrackerOptions{}, &extractor.pool());  // as `xfeat track`: the matcher on the extractor's threads
     LkTrackerOptions lk_options;
     lk_options.max_width = extractor.frame_width(), lk_options.max_height = extractor.frame_height();
-    LkTracker lk_tracker(lk_options);
+    LkTracker lk_tracker(lk_options, &extractor.pool());
     TrackFrame tracked(tracker.capacity());
     std::vector<double> e2e, matches, tracking;
     e2e.reserve(static_cast<size_t>(frames));

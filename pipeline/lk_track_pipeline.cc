@@ -10,7 +10,7 @@ namespace {
 class LkTrackPipeline : public TrackPipeline {
  public:
   LkTrackPipeline(const ExtractorOptions& extractor, const LkTrackerOptions& tracker)
-      : extractor_(model::default_graph(), extractor), tracker_(with_frame_size(tracker)),
+      : extractor_(model::default_graph(), extractor), tracker_(with_frame_size(tracker), &extractor_.pool()),
         features_(tracker.capacity) {}
 
   int frame_width() const override { return extractor_.frame_width(); }

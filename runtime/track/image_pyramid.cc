@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "runtime/kernels/generic/kernels.h"
+#include "runtime/threads/thread_pool.h"
 
 namespace xfeat {
 
@@ -41,7 +42,7 @@ void ImagePyramid::replicate_border(int l) {
   }
 }
 
-Status ImagePyramid::build(const image::GrayView& frame) {
+Status ImagePyramid::build(const image::GrayView& frame, ThreadPool* pool) {
   if (frame.data == nullptr || frame.width <= 0 || frame.height <= 0 || frame.stride_bytes < frame.width) {
     return Status::error("ImagePyramid: empty frame (%dx%d)", frame.width, frame.height);
   }
@@ -67,8 +68,17 @@ Status ImagePyramid::build(const image::GrayView& frame) {
     const ptrdiff_t first = -static_cast<ptrdiff_t>(pad_ - 1) * (p.stride + 1);
     const size_t at = static_cast<size_t>(p.data - storage_.data());
     p.gx = gx_.data() + at, p.gy = gy_.data() + at;
-    kernels::f32_scharr_gradients__generic(h + 2 * (pad_ - 1), w + 2 * (pad_ - 1), p.data + first, p.stride,
-                                           const_cast<float*>(p.gx) + first, const_cast<float*>(p.gy) + first);
+    const int rows = h + 2 * (pad_ - 1);
+    const auto gradient_rows = [&](int begin, int end) {
+      const ptrdiff_t o = first + static_cast<ptrdiff_t>(begin) * p.stride;
+      kernels::f32_scharr_gradients__generic(end - begin, w + 2 * (pad_ - 1), p.data + o, p.stride,
+                                             const_cast<float*>(p.gx) + o, const_cast<float*>(p.gy) + o);
+    };
+    constexpr int kRowGrain = 8;
+    if (pool != nullptr)
+      pool->parallel_for(rows, kRowGrain, gradient_rows);
+    else
+      gradient_rows(0, rows);
     w = (w + 1) / 2, h = (h + 1) / 2;
   }
   return Status::ok();

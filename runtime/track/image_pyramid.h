@@ -18,6 +18,8 @@
 
 namespace xfeat {
 
+class ThreadPool;  // runtime/threads/thread_pool.h
+
 class ImagePyramid {
  public:
   static constexpr int kMaxLevels = 8;
@@ -25,8 +27,9 @@ class ImagePyramid {
   ImagePyramid(int max_width, int max_height, int levels, int pad);
 
   // Levels of `frame` (1 x 1 at least: a small frame's coarse levels stop halving). An error for a
-  // frame larger than the constructor's, or empty.
-  Status build(const image::GrayView& frame);
+  // frame larger than the constructor's, or empty. `pool`: the gradients are split over its threads
+  // by rows (the same planes at every thread count); nullptr: the calling thread.
+  Status build(const image::GrayView& frame, ThreadPool* pool = nullptr);
 
   int levels() const { return levels_; }
   int width() const { return planes_[0].width; }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "runtime/kernels/generic/kernels.h"
+#include "runtime/threads/thread_pool.h"
 #include "runtime/track/begin_track_frame.h"
 #if defined(__aarch64__)
 #include "runtime/kernels/arm/kernels_neon.h"
@@ -40,12 +41,14 @@ RansacOptions LkTrackerOptions::verification_defaults() {
   return o;
 }
 
-LkTracker::LkTracker(const LkTrackerOptions& options)
+LkTracker::LkTracker(const LkTrackerOptions& options, ThreadPool* pool)
     : options_(options),
       pyramids_{ImagePyramid(options.max_width, options.max_height, options.levels,
                              kernels::lk_required_pad(std::max(options.lk.half_window, 1))),
                 ImagePyramid(options.max_width, options.max_height, options.levels,
                              kernels::lk_required_pad(std::max(options.lk.half_window, 1)))},
+      pool_(pool),
+      parts_(pool ? pool->threads() : 1),
 #if defined(__aarch64__)  // the aarch64 build compiles the NEON kernels (runtime/kernels/CMakeLists.txt)
       template_(&kernels::f32_lk_template__neon_x4),
       iterate_(&kernels::f32_lk_iterate__neon_x4),
@@ -57,18 +60,19 @@ LkTracker::LkTracker(const LkTrackerOptions& options)
                      std::max(options.match_radius_px, 4.0f)),
       track_grid_(std::clamp(options.max_tracks, 0, std::max(options.capacity, 0)), options.max_width,
                   options.max_height, std::max(options.min_track_distance_px, 4.0f)),
-      matcher_(std::max(options.capacity, 0)),
+      matcher_(std::max(options.capacity, 0), pool),
       matches_(std::max(options.capacity, 0)),
       verifier_(std::clamp(options.max_tracks, 0, std::max(options.capacity, 0))) {
   options_.capacity = std::max(options_.capacity, 0);
   options_.max_tracks = std::clamp(options_.max_tracks, 0, options_.capacity);
   options_.lk.half_window = std::max(options_.lk.half_window, 1);
   options_.coarse_half_window = std::clamp(options_.coarse_half_window, 1, options_.lk.half_window);
-  scratch_.resize(kernels::lk_template_scratch_floats(options_.lk.half_window));
+  scratch_.resize(static_cast<size_t>(parts_) * kernels::lk_template_scratch_floats(options_.lk.half_window));
   const size_t tracks = static_cast<size_t>(options_.max_tracks);
   x_.resize(tracks), y_.resize(tracks), new_x_.resize(tracks), new_y_.resize(tracks);
   descriptors_.resize(tracks * kDescriptorDim);
-  ids_.resize(tracks), ages_.resize(tracks), unconfirmed_.resize(tracks), alive_.resize(tracks);
+  ids_.resize(tracks), ages_.resize(tracks), unconfirmed_.resize(tracks);
+  refine_.resize(tracks), alive_.resize(tracks);
   claimed_.resize(static_cast<size_t>(options_.capacity));
   // Cells of side d / sqrt(2) hold at most one of a set of points d apart.
   spacing_cell_ = std::max(options_.min_track_distance_px / std::sqrt(2.0f), 1.0f);
@@ -85,7 +89,7 @@ void LkTracker::reset() {
 }
 
 bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int levels, float px, float py, float gx,
-                       float gy, float* qx, float* qy) {
+                       float gy, float* scratch, float* qx, float* qy) const {
   levels = std::min({levels, from.levels(), to.levels()});
   const float top = 1.0f / static_cast<float>(1 << (levels - 1));
   float dx = (gx - px) * top, dy = (gy - py) * top;  // displacement on the current level
@@ -102,7 +106,7 @@ bool LkTracker::refine(const ImagePyramid& from, const ImagePyramid& to, int lev
     const float lx = px * s, ly = py * s;
     const kernels::LkPlane& a = from.level(l);
     if (!kernels::lk_in_view(a, lx, ly)) return false;
-    template_(a, lx, ly, l > 0 ? options_.coarse_half_window : options_.lk.half_window, scratch_.data(), &t);
+    template_(a, lx, ly, l > 0 ? options_.coarse_half_window : options_.lk.half_window, scratch, &t);
     if (t.degenerate && l > 0) {  // a flat coarse level: carry the displacement down
       dx *= 2, dy *= 2;
       continue;
@@ -125,21 +129,37 @@ bool LkTracker::inside(const ImagePyramid& frame, float x, float y) const {
   return x >= b && y >= b && x <= static_cast<float>(frame.width() - 1) - b && y <= static_cast<float>(frame.height() - 1) - b;
 }
 
-bool LkTracker::propagate(int i, const double* motion) {
-  const float x = x_[i], y = y_[i];
-  const float gx = static_cast<float>(motion[0] * x + motion[1] * y + motion[2]);
-  const float gy = static_cast<float>(motion[3] * x + motion[4] * y + motion[5]);
+bool LkTracker::propagate(int i, float* scratch) {
+  const float x = x_[i], y = y_[i], gx = new_x_[i], gy = new_y_[i];
   const ImagePyramid& prev = pyramids_[prev_];
   const ImagePyramid& cur = pyramids_[1 - prev_];
   float qx, qy, bx, by;
-  if (!refine(prev, cur, options_.levels, x, y, gx, gy, &qx, &qy)) return false;
+  if (!refine(prev, cur, options_.levels, x, y, gx, gy, scratch, &qx, &qy)) return false;
   // Backward from the refined point, on the finest fb_levels: the prediction's error carried back
   // as the guess (a forward step gone wrong lands where the backward one cannot return).
-  if (!refine(cur, prev, options_.fb_levels, qx, qy, x + (qx - gx), y + (qy - gy), &bx, &by)) return false;
+  if (!refine(cur, prev, options_.fb_levels, qx, qy, x + (qx - gx), y + (qy - gy), scratch, &bx, &by)) return false;
   const float fb2 = (bx - x) * (bx - x) + (by - y) * (by - y);
   if (!(fb2 <= options_.max_fb_error_px * options_.max_fb_error_px)) return false;
   new_x_[i] = qx, new_y_[i] = qy;
   return true;
+}
+
+void LkTracker::propagate_tracks() {
+  // Part p refines tracks p, p + parts, ...: tracks of one age (and cost) sit together in the table,
+  // so interleaving balances the parts better than contiguous ranges.
+  const size_t scratch_floats = kernels::lk_template_scratch_floats(options_.lk.half_window);
+  const auto parts = [&](int first, int last) {
+    for (int p = first; p < last; ++p) {
+      float* scratch = scratch_.data() + static_cast<size_t>(p) * scratch_floats;
+      for (int i = p; i < track_count_; i += parts_) {
+        if (refine_[i]) alive_[i] = propagate(i, scratch);
+      }
+    }
+  };
+  if (pool_ != nullptr && parts_ > 1)
+    pool_->parallel_for(parts_, 1, parts);
+  else
+    parts(0, parts_);
 }
 
 void LkTracker::recover(const Features& current) {
@@ -161,16 +181,15 @@ void LkTracker::recover(const Features& current) {
       !result.found || result.inlier_count < kMinMatches) {
     return;
   }
+  // The lost tracks again, from their homography predictions.
   const Eigen::Matrix3d& h = result.model;
   for (int i = 0; i < track_count_; ++i) {
-    if (alive_[i]) continue;
     const Eigen::Vector3d p = h * Eigen::Vector3d(x_[i], y_[i], 1.0);
-    if (!(std::fabs(p.z()) > 1e-9)) continue;
-    const double g[6] = {0, 0, p.x() / p.z() - x_[i], 0, 0, p.y() / p.z() - y_[i]};
-    // A translation-only motion that lands track i on its homography prediction.
-    const double motion[6] = {1, 0, g[2], 0, 1, g[5]};
-    alive_[i] = propagate(i, motion);
+    refine_[i] = !alive_[i] && std::fabs(p.z()) > 1e-9;
+    if (!refine_[i]) continue;
+    new_x_[i] = static_cast<float>(p.x() / p.z()), new_y_[i] = static_cast<float>(p.y() / p.z());
   }
+  propagate_tracks();
 }
 
 void LkTracker::associate(const Features& current) {
@@ -298,16 +317,21 @@ Status LkTracker::update(const Features& current, const image::GrayView& frame, 
   }
   const int cur = 1 - prev_;
   if (has_prev_ && (frame.width != pyramids_[prev_].width() || frame.height != pyramids_[prev_].height())) reset();
-  if (Status s = pyramids_[cur].build(frame); !s) return s;
+  if (Status s = pyramids_[cur].build(frame, pool_); !s) return s;
   out->frame = frame_index_++;
   std::fill_n(claimed_.begin(), current.count, 0);
 
   if (has_prev_ && track_count_ > 0) {
-    int survivors = 0;
-    for (int i = 0; i < track_count_; ++i) {
-      alive_[i] = propagate(i, motion_);
-      survivors += alive_[i];
+    const double* m = motion_;
+    for (int i = 0; i < track_count_; ++i) {  // step 1: the prediction
+      const float x = x_[i], y = y_[i];
+      new_x_[i] = static_cast<float>(m[0] * x + m[1] * y + m[2]);
+      new_y_[i] = static_cast<float>(m[3] * x + m[4] * y + m[5]);
+      refine_[i] = 1;
     }
+    propagate_tracks();
+    int survivors = 0;
+    for (int i = 0; i < track_count_; ++i) survivors += alive_[i];
     if (survivors < options_.recovery_fraction * track_count_) recover(current);
     associate(current);
     if (Status s = verify(); !s) return s;

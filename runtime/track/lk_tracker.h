@@ -31,9 +31,11 @@
 //
 // Storage (two pyramids, track and keypoint tables, matcher and RANSAC scratch) is planned at
 // construction for max_width x max_height frames and `capacity` keypoints; update() never
-// allocates and runs on the calling thread only (results do not depend on any thread count).
+// allocates. With a pool, the refinements (steps 2 and 3) and the pyramid's gradients are split
+// over its threads, each refinement computed alone with its thread's template scratch: results are
+// the same at every thread count.
 //
-//   LkTracker tracker(LkTrackerOptions{});
+//   LkTracker tracker(LkTrackerOptions{}, &extractor.pool());  // or no pool: the calling thread
 //   TrackFrame out(tracker.capacity());
 //   for each frame: extract features of `grey`; Status s = tracker.update(features, grey, &out);
 #pragma once
@@ -58,13 +60,16 @@
 
 namespace xfeat {
 
+class ThreadPool;  // runtime/threads/thread_pool.h
 
 class LkTracker {
  public:
   using TrackId = decltype(TrackedPoint::track_id);
   static constexpr TrackId kNoTrackId = std::numeric_limits<TrackId>::max();
 
-  explicit LkTracker(const LkTrackerOptions& options = LkTrackerOptions());
+  // `pool`: threads update() splits the refinements over (it must outlive the tracker); nullptr:
+  // the calling thread only.
+  explicit LkTracker(const LkTrackerOptions& options = LkTrackerOptions(), ThreadPool* pool = nullptr);
   const LkTrackerOptions& options() const { return options_; }
   int capacity() const { return options_.capacity; }
 
@@ -86,11 +91,14 @@ class LkTracker {
 
  private:
   // Refines point (px, py) of `from` into `to` from the guess (gx, gy), coarse to fine; true when
-  // every check of step 2 but the backward one passes. Writes the position and patch correlation.
+  // every check of step 2 but the backward one passes. Writes the position. `scratch`: a resampled
+  // template's floats (kernels::lk_template_scratch_floats).
   bool refine(const ImagePyramid& from, const ImagePyramid& to, int levels, float px, float py, float gx, float gy,
-              float* qx, float* qy);
-  // Steps 1-2 for track i from the prediction `motion` (2x3 affine, row-major).
-  bool propagate(int i, const double* motion);
+              float* scratch, float* qx, float* qy) const;
+  // Step 2 for track i from its prediction in (new_x_, new_y_), which it replaces on success.
+  bool propagate(int i, float* scratch);
+  // alive_[i] = propagate(i) for every track with refine_[i] set, split over the pool.
+  void propagate_tracks();
   void recover(const Features& current);
   void associate(const Features& current);
   Status verify();
@@ -102,7 +110,9 @@ class LkTracker {
   ImagePyramid pyramids_[2];
   int prev_ = 0;  // which pyramid holds the previous frame
   bool has_prev_ = false;
-  std::vector<float> scratch_;  // a resampled template (kernels::lk_template_scratch_floats)
+  ThreadPool* pool_;
+  int parts_;  // track ranges: the pool's threads
+  std::vector<float> scratch_;  // [parts_] resampled templates (kernels::lk_template_scratch_floats)
   // The kernels (runtime/kernels/lk_refine.h): NEON on aarch64, else the generic ones.
   void (*template_)(const kernels::LkPlane&, float, float, int, float*, kernels::LkTemplate*);
   void (*iterate_)(const kernels::LkPlane&, const kernels::LkTemplate&, float, float, const kernels::LkParams&,
@@ -115,8 +125,9 @@ class LkTracker {
   std::vector<TrackId> ids_;        // kNoTrackId until first reported
   std::vector<int32_t> ages_;       // frames reported in a row
   std::vector<int32_t> unconfirmed_;
-  // This frame's refinement of each track.
+  // This frame's prediction, then refinement, of each track.
   std::vector<float> new_x_, new_y_;
+  std::vector<uint8_t> refine_;  // which tracks propagate_tracks() refines
   std::vector<uint8_t> alive_;
 
   PointGrid keypoint_grid_, track_grid_;

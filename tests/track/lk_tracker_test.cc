@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 
 #include "runtime/kernels/generic/kernels.h"
+#include "runtime/threads/thread_pool.h"
 #include "runtime/track/image_pyramid.h"
 #include "runtime/track/lk_tracker.h"
 #include "tests/track/textured_scene.h"
@@ -187,6 +189,44 @@ TEST(LkTracker, RefindsTracksAfterAJumpAndEndsThemAtACut) {
   ASSERT_TRUE(tracker.update(f, image::view_of(img), &out).is_ok());
   EXPECT_LT(out.count, 10);  // a few chance survivors at most; new tracks start on the new scene
   EXPECT_GT(tracker.live_tracks(), 500);
+}
+
+// The refinements split over a pool: the same tracks, bit for bit, as on the calling thread, through
+// smooth motion, a jump the recovery refines again, and a cut.
+TEST(LkTracker, ResultsDoNotDependOnTheThreadCount) {
+  TexturedScene scene(9, kPoints), other(10, kPoints);
+  const Eigen::Matrix3d hs[5] = {canvas_to_frame(0, 0), canvas_to_frame(3.3, -1.7, 0.01), canvas_to_frame(6.5, -3.2, 0.02),
+                                 canvas_to_frame(46, 22, 0.02), canvas_to_frame(46, 22, 0.02)};
+  std::vector<image::GrayImage> images(5);
+  std::vector<Features> features(5, Features(small_options().capacity));
+  for (int t = 0; t < 5; ++t) {
+    (t < 4 ? scene : other).render(hs[t], kW, kH, &images[t]);
+    (t < 4 ? scene : other).features(hs[t], kW, kH, &features[t]);
+  }
+  int jump_tracks = 0;
+  const auto run = [&](ThreadPool* pool) {
+    LkTracker tracker(small_options(), pool);
+    TrackFrame out(tracker.capacity());
+    std::vector<TrackedPoint> points;
+    for (int t = 0; t < 5; ++t) {
+      EXPECT_TRUE(tracker.update(features[t], image::view_of(images[t]), &out).is_ok());
+      points.insert(points.end(), out.points.begin(), out.points.begin() + out.count);
+      if (t == 3) jump_tracks = out.count;
+    }
+    return points;
+  };
+  const std::vector<TrackedPoint> alone = run(nullptr);
+  EXPECT_GT(jump_tracks, 300);  // the recovery's refinements ran
+  for (int threads : {2, 3, 4}) {
+    ThreadPool pool(threads);
+    const std::vector<TrackedPoint> split = run(&pool);
+    ASSERT_EQ(split.size(), alone.size()) << threads << " threads";
+    for (size_t k = 0; k < alone.size(); ++k) {
+      ASSERT_EQ(split[k].track_id, alone[k].track_id) << threads << " threads, point " << k;
+      ASSERT_EQ(std::memcmp(&split[k].x, &alone[k].x, sizeof(float)), 0) << threads << " threads, point " << k;
+      ASSERT_EQ(std::memcmp(&split[k].y, &alone[k].y, sizeof(float)), 0) << threads << " threads, point " << k;
+    }
+  }
 }
 
 TEST(LkTracker, BadFramesEndOrRestartTracksCleanly) {

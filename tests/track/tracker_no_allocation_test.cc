@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "runtime/threads/thread_pool.h"
 #include "runtime/track/lk_tracker.h"
 #include "xfeat/tracker.h"
 #include "tests/support/allocation_counter.h"
@@ -76,7 +77,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{TrackingMode::kReferenceFrame, GeometryModel::kHomography}));
 
 // The Lucas–Kanade tracker through every path: tracks refined and confirmed, a jump that needs the
-// global match, a cut, a frame of another size, reset.
+// global match, a cut, a frame of another size, reset; on the calling thread and split over a pool.
 TEST(LkTrackerNoAllocation, UpdateDoesNotAllocate) {
   testing::TexturedScene scene(13, 1200);
   constexpr int kW = 480, kH = 360;
@@ -94,12 +95,15 @@ TEST(LkTrackerNoAllocation, UpdateDoesNotAllocate) {
   scene.render(testing::canvas_to_frame(0, 0), 320, 240, &images[kFrames + 1]);
   scene.features(testing::canvas_to_frame(0, 0), 320, 240, &features[kFrames + 1]);
 
+  ThreadPool pool(3);
+  for (ThreadPool* threads : {static_cast<ThreadPool*>(nullptr), &pool})
   for (GeometryModel model : {GeometryModel::kFundamental8Point, GeometryModel::kHomography, GeometryModel::kNone}) {
+    SCOPED_TRACE(threads ? "3 threads" : "no pool");
     LkTrackerOptions options;
     options.capacity = kCapacity;
     options.verification = model;
     AllocationCounter::start();
-    LkTracker tracker(options);
+    LkTracker tracker(options, threads);
     TrackFrame out(kCapacity);
     AllocationCounter::stop();
     EXPECT_GT(AllocationCounter::count(), 0);
