@@ -50,6 +50,14 @@ Status ImagePyramid::build(const image::GrayView& frame, ThreadPool* pool) {
     return Status::error("ImagePyramid: frame %dx%d is larger than the planned %dx%d", frame.width, frame.height,
                          max_width_, max_height_);
   }
+  // Every row of a level, and of its gradients, is computed alone: split over the pool by rows.
+  constexpr int kRowGrain = 8;
+  const auto for_rows = [pool](int rows, const auto& fn) {
+    if (pool != nullptr)
+      pool->parallel_for(rows, kRowGrain, fn);
+    else
+      fn(0, rows);
+  };
   int w = frame.width, h = frame.height;
   for (int l = 0; l < levels_; ++l) {
     kernels::LkPlane& p = planes_[l];
@@ -57,28 +65,28 @@ Status ImagePyramid::build(const image::GrayView& frame, ThreadPool* pool) {
     p.data = storage_.data() + offsets_[l] + static_cast<size_t>(pad_) * p.stride + pad_;
     float* origin = const_cast<float*>(p.data);
     if (l == 0) {
-      for (int y = 0; y < h; ++y)
-        kernels::u8_to_f32__generic(1, w, frame.row(y), frame.stride_bytes, 1.0f, origin + static_cast<ptrdiff_t>(y) * p.stride);
+      for_rows(h, [&](int begin, int end) {
+        for (int y = begin; y < end; ++y)
+          kernels::u8_to_f32__generic(1, w, frame.row(y), frame.stride_bytes, 1.0f, origin + static_cast<ptrdiff_t>(y) * p.stride);
+      });
     } else {
       const kernels::LkPlane& above = planes_[l - 1];
-      kernels::f32_pyramid_down2__generic(above.height, above.width, above.data, above.stride, origin, p.stride);
+      for_rows(h, [&](int begin, int end) {  // output rows [begin, end) read input rows 2 begin - 2 ..
+        kernels::f32_pyramid_down2__generic(2 * (end - begin), above.width,
+                                            above.data + static_cast<ptrdiff_t>(2 * begin) * above.stride, above.stride,
+                                            origin + static_cast<ptrdiff_t>(begin) * p.stride, p.stride);
+      });
     }
     replicate_border(l);
     // The gradients of the padded plane but its outermost ring (they read one pixel around).
     const ptrdiff_t first = -static_cast<ptrdiff_t>(pad_ - 1) * (p.stride + 1);
     const size_t at = static_cast<size_t>(p.data - storage_.data());
     p.gx = gx_.data() + at, p.gy = gy_.data() + at;
-    const int rows = h + 2 * (pad_ - 1);
-    const auto gradient_rows = [&](int begin, int end) {
+    for_rows(h + 2 * (pad_ - 1), [&](int begin, int end) {
       const ptrdiff_t o = first + static_cast<ptrdiff_t>(begin) * p.stride;
       kernels::f32_scharr_gradients__generic(end - begin, w + 2 * (pad_ - 1), p.data + o, p.stride,
                                              const_cast<float*>(p.gx) + o, const_cast<float*>(p.gy) + o);
-    };
-    constexpr int kRowGrain = 8;
-    if (pool != nullptr)
-      pool->parallel_for(rows, kRowGrain, gradient_rows);
-    else
-      gradient_rows(0, rows);
+    });
     w = (w + 1) / 2, h = (h + 1) / 2;
   }
   return Status::ok();

@@ -27,8 +27,8 @@ class ImagePyramid {
   ImagePyramid(int max_width, int max_height, int levels, int pad);
 
   // Levels of `frame` (1 x 1 at least: a small frame's coarse levels stop halving). An error for a
-  // frame larger than the constructor's, or empty. `pool`: the gradients are split over its threads
-  // by rows (the same planes at every thread count); nullptr: the calling thread.
+  // frame larger than the constructor's, or empty. `pool`: each level and its gradients are split
+  // over its threads by rows (the same planes at every thread count); nullptr: the calling thread.
   Status build(const image::GrayView& frame, ThreadPool* pool = nullptr);
 
   int levels() const { return levels_; }

@@ -54,6 +54,28 @@ TEST(ImagePyramid, LevelsHalveAndReplicateTheBorder) {  // and a flat frame has 
   EXPECT_FALSE(pyramid.build(image::view_of(img)).is_ok());  // larger than planned
 }
 
+TEST(ImagePyramid, SameLevelsAtEveryThreadCount) {  // built by rows over a pool; odd sizes halve unevenly
+  TexturedScene scene(4, 0);
+  image::GrayImage img;
+  scene.render(canvas_to_frame(0, 0), 301, 203, &img);
+  ImagePyramid alone(301, 203, 4, 12), split(301, 203, 4, 12);
+  ASSERT_TRUE(alone.build(image::view_of(img)).is_ok());
+  ThreadPool pool(3);
+  ASSERT_TRUE(split.build(image::view_of(img), &pool).is_ok());
+  for (int l = 0; l < 4; ++l) {
+    const kernels::LkPlane &a = alone.level(l), &b = split.level(l);
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    for (int y = 1 - a.pad; y < a.height + a.pad - 1; ++y) {
+      const ptrdiff_t o = static_cast<ptrdiff_t>(y) * a.stride + 1 - a.pad;
+      const size_t bytes = sizeof(float) * (a.width + 2 * a.pad - 2);
+      ASSERT_EQ(std::memcmp(a.data + o, b.data + o, bytes), 0) << "level " << l << " row " << y;
+      ASSERT_EQ(std::memcmp(a.gx + o, b.gx + o, bytes), 0) << "level " << l << " row " << y;
+      ASSERT_EQ(std::memcmp(a.gy + o, b.gy + o, bytes), 0) << "level " << l << " row " << y;
+    }
+  }
+}
+
 // One point refined between two renderings a known sub-pixel shift apart.
 TEST(LkRefine, FindsASubPixelShiftUnderAnExposureChange) {
   TexturedScene scene(3, 0);
