@@ -62,7 +62,7 @@ const size_t kOpConfigCount = std::size(kOpConfigs);
 // in no graph (the fine_matcher splits its rows itself).
 const KernelConfig kKernelConfigs[] = {
     // op                           isa           function                                layout                          mr  nr  split                        grain              header
-    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1_wino4x4__neon_8x12", WeightLayout::kWinograd4x4Blocked8, 8, 12, SplitRule::kOutChannelsPerScratchSlot, kConvChannelGrain, kNeonHeader, winograd_serves, winograd_scratch},
+    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1_wino4x4__neon_8x12", WeightLayout::kWinograd4x4Blocked8, 8, 12, SplitRule::kOutChannelsOrTilesPerScratchSlot, kConvChannelGrain, kNeonHeader, winograd_serves, winograd_scratch},
     {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
     {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
     {OpKind::kConv3x3s1, Isa::kGeneric, "f32_conv3x3s1p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kGenericHeader, nullptr, nullptr},

@@ -40,9 +40,11 @@ enum class SplitRule {
   kRows,                 // output rows of a single plane
   kElements,             // the flat tensor, for elementwise ops
   kPlaneRowsOrChannels,  // pooling: output rows of a single plane, channels of several
-  // Output channels in at most kScratchSlots ranges (grain rounded up to make it so): kernels with
-  // arena scratch, one slot per range (range b's slot is b / grain, whatever the thread count).
-  kOutChannelsPerScratchSlot,
+  // Winograd: output channels or output tiles (winograd::tile_count, every channel), whichever
+  // balances better (codegen/emit/op_split.h, winograd_split_work), in at most kScratchSlots ranges
+  // (grain rounded up to make it so): kernels with arena scratch, one slot per range (range b's slot
+  // is b / grain, whatever the thread count).
+  kOutChannelsOrTilesPerScratchSlot,
   // Kernels that take a row (pixel) range of the whole tensors as arguments:
   kOutChannelsOrRows,     // convolutions: output channels, or output rows (1x1: pixels) where that
                           // balances better (codegen/emit/op_split.h, conv_split_work)
@@ -51,7 +53,7 @@ enum class SplitRule {
   kPlaneBlocksOrChannels, // instance norm: one plane in passes over fixed pixel blocks, else channels
 };
 
-// Scratch slots of a kOutChannelsPerScratchSlot op: the most threads that run it at once (four
+// Scratch slots of a kOutChannelsOrTilesPerScratchSlot op: the most threads that run it at once (four
 // Cortex-A53 cores); a larger pool leaves its other threads idle at that op.
 constexpr int kScratchSlots = 4;
 

@@ -7,6 +7,7 @@
 #include "codegen/codegen_error.h"
 #include "codegen/emit/kernel_selection.h"
 #include "codegen/emit/op_split.h"
+#include "runtime/kernels/winograd_f4x4_3x3.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -96,15 +97,15 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
     case OpKind::kConv3x3s1:
     case OpKind::kConv3x3s2:
     case OpKind::kConv1x1: {
-      // Output channels: a sub-call on channels [b, e), all rows (pixels). Rows (pixels): every
-      // channel, the kernel's range [b, e) of the whole tensors. Kernels with arena scratch
-      // (Winograd) take no row range: their rule splits them by output channels only.
+      // Output channels: a sub-call on channels [b, e), all rows (pixels, tiles). Rows (pixels,
+      // tiles): every channel, the kernel's range [b, e) of the whole tensors. The Winograd
+      // kernels' range is of 4x4 output tiles, the direct 3x3 kernels' of rows, the 1x1's of pixels.
       const bool by_channels = split.dim == SplitDim::kOutChannels;
-      if (kernel.scratch_floats && split.split() && !by_channels)
-        throw CodegenError("a kernel with scratch splits by output channels only: " + op_label(g, op));
+      const bool tiles = kernel.split == SplitRule::kOutChannelsOrTilesPerScratchSlot;
       const auto channel_off = [&](long long stride) { return by_channels ? off(stride) : std::string(); };
       const int taps = kernels::packed_taps(kernel.layout, op.kind == OpKind::kConv1x1 ? 1 : 9);
-      const int extent = op.kind == OpKind::kConv1x1 ? out.h * out.w : out.h;
+      const int extent = tiles ? kernels::winograd::tile_count(out.h, out.w)
+                               : op.kind == OpKind::kConv1x1 ? out.h * out.w : out.h;
       const std::string rows = by_channels ? "0, " + std::to_string(extent) : range(extent);
       s << fn << in->c << ", ";
       if (op.kind == OpKind::kConv1x1)
@@ -113,7 +114,7 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
         s << in->h << ", " << in->w;
       s << ", " << i0 << ", " << (by_channels ? count(out.c) : std::to_string(out.c)) << ", " << wptr(false)
         << channel_off(in->c * taps) << ", " << wptr(true) << channel_off(1) << ", " << o
-        << channel_off(out.h * out.w) << ", " << clamp << (kernel.scratch_floats ? scratch : ", " + rows) << ");";
+        << channel_off(out.h * out.w) << ", " << clamp << ", " << rows << scratch << ");";
       break;
     }
     case OpKind::kAvgPool4:

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "runtime/kernels/generic/kernels.h"
+#include "runtime/kernels/winograd_f4x4_3x3.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -14,7 +15,51 @@ long long busiest_units(long long units) {
   return (units + chunks - 1) / chunks;
 }
 
+long long round_up(long long v, long long step) { return (v + step - 1) / step * step; }
+
+// The input transform's cost per transformed float (V), in GEMM multiply-adds: at one thread the
+// NEON kernel's row copies and transforms took 28.0M estimated A53 cycles for 2.6M floats of V, its
+// GEMM and output transform 69.0M for 129M multiply-adds (bench/README.md, "Winograd 3x3").
+constexpr double kInputTransformMacs = 20.0;
+
+// A GEMM block of the 8 x 12 register tile costs as much as this many more tiles than it holds:
+// its weight loads and stores, shared among fewer tiles in a narrow block. Fitted to the A53
+// estimate of block5 (12 tiles) at 4 threads: its 4-tile ranges took 1.85 times the cycles per
+// tile of one 12-tile block.
+constexpr double kGemmBlockOverheadTiles = 9.0;
+
+// The GEMM and output transform of `tiles` consecutive tiles, in tiles of a full block's cost:
+// blocks of kBlockTiles, the last one 4, 8 or 12 wide.
+double gemm_tiles(long long tiles) {
+  namespace wino = kernels::winograd;
+  const double full_block = wino::kBlockTiles + kGemmBlockOverheadTiles;
+  const long long blocks = tiles / wino::kBlockTiles, rest = tiles % wino::kBlockTiles;
+  double cost = blocks * full_block;
+  if (rest > 0) cost += round_up(rest, wino::kTileRangeGrain) + kGemmBlockOverheadTiles;
+  return cost * wino::kBlockTiles / full_block;
+}
+
 }  // namespace
+
+WinogradSplitWork winograd_split_work(const Graph& g, const Op& op, int channel_grain) {
+  namespace wino = kernels::winograd;
+  const Buffer& out = g.buffers[op.output];
+  const int in_c = g.buffers[op.inputs[0]].c;
+  const int tiles = wino::tile_count(out.h, out.w);
+  const double gemm = static_cast<double>(wino::kPositions) * in_c * out.c;  // per tile
+  const double transform = kInputTransformMacs * wino::kPositions * in_c;    // per tile
+  WinogradSplitWork w;
+  // At most kScratchSlots ranges: the grain of each dimension rounded up to make it so. The output
+  // transform (per tile and output channel) is shared alike by both and left out.
+  w.channel_grain = static_cast<int>(round_up((out.c + kScratchSlots - 1) / kScratchSlots, channel_grain));
+  const long long tile_units = (tiles + wino::kTileRangeGrain - 1) / wino::kTileRangeGrain;
+  w.tile_grain = static_cast<int>((tile_units + kScratchSlots - 1) / kScratchSlots * wino::kTileRangeGrain);
+  const long long busiest_tiles = std::min<long long>(tiles, w.tile_grain);
+  w.by_channels = gemm_tiles(tiles) * gemm * std::min(out.c, w.channel_grain) / out.c +
+                  round_up(tiles, wino::kTileRangeGrain) * transform;
+  w.by_tiles = gemm_tiles(busiest_tiles) * gemm + round_up(busiest_tiles, wino::kTileRangeGrain) * transform;
+  return w;
+}
 
 ConvSplitWork conv_split_work(const Graph& g, const Op& op, int channel_grain) {
   const Buffer& out = g.buffers[op.output];
@@ -64,9 +109,10 @@ OpSplit choose_split(const Graph& g, const Op& op, const KernelConfig& kernel) {
       // One plane (the frame's skip branch): by output rows, each reading its own input rows.
       if (in && in->c == 1) return {SplitDim::kRows, out.h, kernel.grain};
       return {SplitDim::kChannels, out.c, kernel.grain};
-    case SplitRule::kOutChannelsPerScratchSlot: {
-      const int per_slot = (out.c + kScratchSlots - 1) / kScratchSlots;
-      return {SplitDim::kOutChannels, out.c, (per_slot + kernel.grain - 1) / kernel.grain * kernel.grain};
+    case SplitRule::kOutChannelsOrTilesPerScratchSlot: {
+      const WinogradSplitWork w = winograd_split_work(g, op, kernel.grain);
+      if (w.by_channels <= w.by_tiles) return {SplitDim::kOutChannels, out.c, w.channel_grain};
+      return {SplitDim::kTiles, kernels::winograd::tile_count(out.h, out.w), w.tile_grain};
     }
     case SplitRule::kCellRows:
       return {SplitDim::kRows, std::min(in->h, out.h), kernel.grain};
@@ -88,6 +134,7 @@ const char* split_dim_name(SplitDim dim) {
     case SplitDim::kPixels: return "pixels";
     case SplitDim::kElements: return "elements";
     case SplitDim::kBlocks: return "blocks";
+    case SplitDim::kTiles: return "tiles";
   }
   return "none";
 }

@@ -3,9 +3,10 @@
 // the op's kernel configuration (codegen/configs/kernel_config.h). Convolutions are cut by output
 // channels or by output rows (1x1: pixels), whichever balances kSplitThreads threads better
 // (conv_split_work): a channel range reads (and the 3x3 kernels pack) the whole input, a row range
-// only its rows and their halo, so rows also avoid repeating the packing on every thread. Kernels
-// that take a row (pixel) range get it as arguments on the whole tensors; the others get offset
-// pointers. The emitter turns a split op
+// only its rows and their halo, so rows also avoid repeating the packing on every thread; the
+// Winograd convolutions likewise by output channels or by output tiles (winograd_split_work), a
+// tile range transforming only its tiles' input. Kernels that take a row (pixel, tile) range get it
+// as arguments on the whole tensors; the others get offset pointers. The emitter turns a split op
 // into `pool.parallel_for(n, grain, [&](int b, int e) { kernel(range [b, e)); })`, a sub-call of
 // the same kernel with offset pointers, so every element is computed by the same code whatever
 // the thread count: results are bit-identical at 1, 2, 3 or 4 threads.
@@ -26,6 +27,8 @@ enum class SplitDim {
   kElements,     // elementwise ops over the flat tensor
   kBlocks,       // a 1-channel instance norm: its sums over fixed blocks of pixels, then its pixels
                  // (kernels.h, f32_instance_norm_partials__generic)
+  kTiles,        // Winograd convolutions: a range of 4x4 output tiles (winograd::tile_count) of
+                 // every channel, whose kernels transform only those tiles' input
 };
 
 struct OpSplit {
@@ -51,7 +54,19 @@ struct ConvSplitWork {
   double by_channels = 0, by_rows = 0;
 };
 ConvSplitWork conv_split_work(const Graph& g, const Op& op, int channel_grain);
-// "out_channels", "channels", "rows", "pixels", "elements", "blocks", "none"
+// A Winograd convolution's two splits (SplitRule::kOutChannelsOrTilesPerScratchSlot), each in at
+// most kScratchSlots ranges of `*_grain`, and the busiest thread's work under each, in GEMM
+// multiply-adds (a narrow GEMM block costed above its tiles, op_split.cc). A channel range
+// transforms the input of every tile, a tile range only its own tiles', so tiles win unless the
+// layer has too few tiles to fill a 12-tile block per slot (XFeat's block5).
+// choose_split takes the smaller; ties go to channels.
+struct WinogradSplitWork {
+  int channel_grain = 0, tile_grain = 0;
+  double by_channels = 0, by_tiles = 0;
+};
+WinogradSplitWork winograd_split_work(const Graph& g, const Op& op, int channel_grain);
+
+// "out_channels", "channels", "rows", "pixels", "elements", "blocks", "tiles", "none"
 const char* split_dim_name(SplitDim dim);
 
 }  // namespace xfeat::codegen

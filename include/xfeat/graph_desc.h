@@ -45,7 +45,8 @@ struct GraphOp {
   int c, h, w;         // output shape
   long long macs;      // multiply-accumulates (0 for ops that are not convolutions)
   const char* split;   // how threads share it: "out_channels", "channels", "rows", "pixels", "elements",
-                       // "blocks" (a 1-channel instance norm's passes), "none"
+                       // "blocks" (a 1-channel instance norm's passes), "tiles" (Winograd's 4x4
+                       // output tiles), "none"
   int split_units;     // chunks it can make at most (threads beyond this wait at its barrier)
 };
 

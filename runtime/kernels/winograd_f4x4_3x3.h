@@ -51,6 +51,16 @@ inline void transform_kernel(const float* g, float* u) {
       u[i * kInputTile + j] = static_cast<float>(t[i][0] * kG[j][0] + t[i][1] * kG[j][1] + t[i][2] * kG[j][2]);
 }
 
+// Tiles of an h x w output, numbered in row-major order from the top left: the kernels compute a
+// range [tile_begin, tile_end) of them (every output channel), so threads can share one call by
+// tiles, each transforming only its own tiles' input.
+constexpr int tiles_x(int w) { return (w + kTile - 1) / kTile; }
+constexpr int tile_count(int h, int w) { return (h + kTile - 1) / kTile * tiles_x(w); }
+
+// Tile ranges of a thread split start at multiples of this: the NEON GEMM is 4, 8 or 12 tiles wide,
+// so a range of another size would compute padding columns in its last block.
+constexpr int kTileRangeGrain = 4;
+
 // Scratch of one kernel call, in floats: the transformed input of a block of tiles
 // (V[36][in_c][12]) and the block's reductions (M[36][8][12]). The caller owns it (the arena).
 constexpr size_t scratch_floats(int in_c) {

@@ -194,7 +194,7 @@ PlannedGraph planned_graph(Isa isa) {
 }
 
 // The Winograd row serves XFeat's 3x3 stride-1 layers of 16 channels and more (block2 to
-// block_fusion), with arena scratch in one slot per output-channel range; block1's stay direct.
+// block_fusion), with arena scratch in one slot per range of its split; block1's stay direct.
 TEST(KernelSelection, WinogradServesTheWideStride1Layers) {
   EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kNeon, {24, 24}).function, "f32_conv3x3s1p1_wino4x4__neon_8x12");
   EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kNeon, {8, 8}).function, "f32_conv3x3s1p1__neon_8x12");

@@ -4,7 +4,8 @@
 // max|x| over the output's 6x6 input tile: the generic kernel (the specification) on every target,
 // and on aarch64 the NEON kernel too. Every tile tail (h, w mod 4), partial output-channel blocks,
 // tile blocks past 12 and the tile rows that split them, clamps, XFeat's Winograd layers at their
-// real shapes, and bit-identical results for any split into output-channel ranges (the threads').
+// real shapes, and bit-identical results for any split into output-channel or tile ranges (the
+// threads').
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,7 +29,8 @@ namespace xfeat::kernels {
 namespace {
 
 using testing::GuardedBuffer;
-using WinoFn = void (*)(int, int, int, const float*, int, const float*, const float*, float*, float, float, float*);
+using WinoFn = void (*)(int, int, int, const float*, int, const float*, const float*, float*, float, float, int, int,
+                        float*);
 
 struct WinoKernel {
   const char* name;
@@ -117,11 +119,21 @@ class TileMagnitude {
 void run(const WinoKernel& kernel, const Case& c, const Data& d, int range, float* out) {
   std::vector<float> scratch(winograd::scratch_floats(c.in_c), NAN);
   const size_t plane = static_cast<size_t>(c.h) * c.w;
+  const int tiles = winograd::tile_count(c.h, c.w);
   for (int b = 0; b < c.out_c; b += range) {
     const int e = std::min(c.out_c, b + range);
     kernel.fn(c.in_c, c.h, c.w, d.in.data(), e - b, d.packed.data() + static_cast<size_t>(b) * c.in_c * 36,
-              d.packed_bias.data() + b, out + b * plane, c.out_min, c.out_max, scratch.data());
+              d.packed_bias.data() + b, out + b * plane, c.out_min, c.out_max, 0, tiles, scratch.data());
   }
+}
+
+// The same in calls of `range` tiles, every output channel, as the generated graph's tile split.
+void run_tiles(const WinoKernel& kernel, const Case& c, const Data& d, int range, float* out) {
+  std::vector<float> scratch(winograd::scratch_floats(c.in_c), NAN);
+  const int tiles = winograd::tile_count(c.h, c.w);
+  for (int b = 0; b < tiles; b += range)
+    kernel.fn(c.in_c, c.h, c.w, d.in.data(), c.out_c, d.packed.data(), d.packed_bias.data(), out, c.out_min,
+              c.out_max, b, std::min(tiles, b + range), scratch.data());
 }
 
 double g_worst_ratio = 0.0;  // the largest |error| / bound seen, printed at the end
@@ -152,6 +164,15 @@ void check(const WinoKernel& kernel, const Case& c) {
     std::vector<float> split(n);
     run(kernel, c, d, range, split.data());
     for (size_t i = 0; i < n; ++i) ASSERT_EQ(split[i], out.data()[i]) << "range " << range << " at " << i;
+  }
+  // Ranges of tiles too: single tiles, one GEMM width, ranges ending inside a 12-tile block, and
+  // past one, whether or not they end on a row of tiles.
+  for (int range : {1, 4, 5, 13, 28}) {
+    if (range >= winograd::tile_count(c.h, c.w)) continue;
+    GuardedBuffer split(n, testing::kOutputGuard);
+    run_tiles(kernel, c, d, range, split.data());
+    ASSERT_TRUE(split.guards_intact()) << "tile range " << range << " wrote outside its output";
+    for (size_t i = 0; i < n; ++i) ASSERT_EQ(split.data()[i], out.data()[i]) << "tile range " << range << " at " << i;
   }
 }
 

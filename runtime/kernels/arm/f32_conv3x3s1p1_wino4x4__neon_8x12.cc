@@ -7,8 +7,10 @@
 // Layout: in is in_c x h x w, out is out_c x h x w (CHW); weights WeightLayout::kWinograd4x4Blocked8
 // ([ceil(out_c/8)][36][in_c][8]), bias kOutputBlocked8; scratch winograd::scratch_floats(in_c).
 //
-// Tiles run in blocks of 12 in row-major tile order (a block may span rows of tiles, so every
-// block but the last fills the 8 x 12 register tile). Per block:
+// Tiles [tile_begin, tile_end) (winograd::tile_count: row-major from the top left) run in blocks of
+// 12 from tile_begin (a block may span rows of tiles, so every block but the range's last fills the
+// 8 x 12 register tile). Each tile's lane of the GEMM and the transforms is the same whatever block
+// holds it, so any split into tile ranges (the threads') gives the same bits. Per block:
 //  1. input transform, 4 tiles per vector: each channel's 6 input rows of the block's tiles are
 //     copied into two zero-padded stack panels, two vld4q per row de-interleave the 6 columns of
 //     4 tiles, and V = B^T (d B) goes to scratch as V[36][in_c][12];
@@ -179,18 +181,19 @@ void transform_output(const float* m, int j, float bias, int h, int w, const Til
 }  // namespace
 
 void f32_conv3x3s1p1_wino4x4__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                        const float* bias, float* out, float out_min, float out_max, float* scratch) {
+                                        const float* bias, float* out, float out_min, float out_max, int tile_begin,
+                                        int tile_end, float* scratch) {
   assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
+  assert(0 <= tile_begin && tile_begin <= tile_end && tile_end <= winograd::tile_count(h, w));
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr && scratch != nullptr);
   assert(!(out_min > out_max));
   float* v = scratch;                                                            // V[36][in_c][12]
   float* m = scratch + static_cast<size_t>(kPositions) * in_c * kBlockTiles;  // M[36][8][12]
   const size_t plane = static_cast<size_t>(h) * w;
   const size_t block_weights = static_cast<size_t>(kPositions) * in_c * kBlockChannels;
-  const int tiles_y = (h + kTile - 1) / kTile, tiles_x = (w + kTile - 1) / kTile;
-  const int tiles = tiles_y * tiles_x;
-  for (int t0 = 0; t0 < tiles; t0 += kBlockTiles) {
-    const TileBlock b = make_block(t0, std::min(kBlockTiles, tiles - t0), tiles_x);
+  const int tiles_x = winograd::tiles_x(w);
+  for (int t0 = tile_begin; t0 < tile_end; t0 += kBlockTiles) {
+    const TileBlock b = make_block(t0, std::min(kBlockTiles, tile_end - t0), tiles_x);
     transform_input(in_c, h, w, in, b, v);
     for (int oc0 = 0; oc0 < out_c; oc0 += kBlockChannels) {
       const float* u = weights + static_cast<size_t>(oc0 / kBlockChannels) * block_weights;

@@ -56,10 +56,12 @@ void f32_conv3x3s2p1__neon_8x12(int in_c, int h, int w, const float* in, int out
 
 // 3x3 stride-1 convolution by Winograd F(4x4, 3x3) (see f32_conv3x3s1p1_wino4x4__generic; error
 // bound against the direct convolution in runtime/kernels/winograd_f4x4_3x3.h): 8 output channels
-// x 12 tiles per GEMM register tile. Weights kWinograd4x4Blocked8; `scratch` of
-// winograd::scratch_floats(in_c) floats, the caller's. Stack: 2.3 KiB of input panels.
+// x 12 tiles per GEMM register tile. Weights kWinograd4x4Blocked8; output tiles [tile_begin,
+// tile_end) only; `scratch` of winograd::scratch_floats(in_c) floats, the caller's. Stack: 2.3 KiB
+// of input panels.
 void f32_conv3x3s1p1_wino4x4__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                        const float* bias, float* out, float out_min, float out_max, float* scratch);
+                                        const float* bias, float* out, float out_min, float out_max, int tile_begin,
+                                        int tile_end, float* scratch);
 
 // 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 12 pixels per tile;
 // pixels [pixel_begin, pixel_end) only, as the generic kernel.

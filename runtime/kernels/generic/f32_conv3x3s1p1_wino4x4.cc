@@ -8,8 +8,8 @@
 // zero padding, their extra outputs are not stored).
 // Per tile: V = B^T (d B) for every input channel (into scratch, 36 x in_c floats), then per output
 // channel M[p] = sum over ascending ic of U[p] V[p] at each of the 36 positions and
-// Y = A^T (M A) + bias, clamped. An output channel's result does not depend on which call computes it,
-// so ranges of output channels (the threads' split) give bit-identical results.
+// Y = A^T (M A) + bias, clamped. An output pixel's result does not depend on which call computes it,
+// so ranges of output channels or of tiles (the threads' splits) give bit-identical results.
 #include <algorithm>
 #include <cassert>
 
@@ -59,36 +59,37 @@ void output_transform(const float* m, float y[kTile][kTile]) {
 }  // namespace
 
 void f32_conv3x3s1p1_wino4x4__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                      const float* bias, float* out, float out_min, float out_max, float* scratch) {
+                                      const float* bias, float* out, float out_min, float out_max, int tile_begin,
+                                      int tile_end, float* scratch) {
   assert(in_c > 0 && h > 0 && w > 0 && out_c > 0);
+  assert(0 <= tile_begin && tile_begin <= tile_end && tile_end <= winograd::tile_count(h, w));
   assert(in != nullptr && weights != nullptr && bias != nullptr && out != nullptr && scratch != nullptr);
   assert(!(out_min > out_max));
   constexpr int kBlock = winograd::kBlockChannels;
   const size_t plane = static_cast<size_t>(h) * w;
   float* v = scratch;  // [in_c][36]: one tile, every input channel (scratch_floats(in_c) holds it)
-  for (int ty = 0; ty < (h + kTile - 1) / kTile; ++ty) {
-    for (int tx = 0; tx < (w + kTile - 1) / kTile; ++tx) {
-      for (int ic = 0; ic < in_c; ++ic) {
-        float d[kInputTile][kInputTile];
-        load_tile(in + ic * plane, h, w, ty * kTile - 1, tx * kTile - 1, d);
-        input_transform(d, v + static_cast<size_t>(ic) * kPositions);
+  for (int t = tile_begin; t < tile_end; ++t) {
+    const int ty = t / winograd::tiles_x(w), tx = t % winograd::tiles_x(w);
+    for (int ic = 0; ic < in_c; ++ic) {
+      float d[kInputTile][kInputTile];
+      load_tile(in + ic * plane, h, w, ty * kTile - 1, tx * kTile - 1, d);
+      input_transform(d, v + static_cast<size_t>(ic) * kPositions);
+    }
+    for (int oc = 0; oc < out_c; ++oc) {
+      const float* u = weights + static_cast<size_t>(oc / kBlock) * kPositions * in_c * kBlock + oc % kBlock;
+      float m[kPositions];
+      for (int p = 0; p < kPositions; ++p) {
+        float acc = 0.0f;
+        for (int ic = 0; ic < in_c; ++ic)
+          acc += u[(static_cast<size_t>(p) * in_c + ic) * kBlock] * v[static_cast<size_t>(ic) * kPositions + p];
+        m[p] = acc;
       }
-      for (int oc = 0; oc < out_c; ++oc) {
-        const float* u = weights + static_cast<size_t>(oc / kBlock) * kPositions * in_c * kBlock + oc % kBlock;
-        float m[kPositions];
-        for (int p = 0; p < kPositions; ++p) {
-          float acc = 0.0f;
-          for (int ic = 0; ic < in_c; ++ic)
-            acc += u[(static_cast<size_t>(p) * in_c + ic) * kBlock] * v[static_cast<size_t>(ic) * kPositions + p];
-          m[p] = acc;
-        }
-        float y[kTile][kTile];
-        output_transform(m, y);
-        for (int r = 0; r < kTile && ty * kTile + r < h; ++r)
-          for (int c = 0; c < kTile && tx * kTile + c < w; ++c)
-            out[oc * plane + static_cast<size_t>(ty * kTile + r) * w + tx * kTile + c] =
-                std::min(std::max(y[r][c] + bias[oc], out_min), out_max);
-      }
+      float y[kTile][kTile];
+      output_transform(m, y);
+      for (int r = 0; r < kTile && ty * kTile + r < h; ++r)
+        for (int c = 0; c < kTile && tx * kTile + c < w; ++c)
+          out[oc * plane + static_cast<size_t>(ty * kTile + r) * w + tx * kTile + c] =
+              std::min(std::max(y[r][c] + bias[oc], out_min), out_max);
     }
   }
 }

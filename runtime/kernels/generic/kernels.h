@@ -29,10 +29,13 @@ void f32_conv3x3s2p1__generic(int in_c, int h, int w, const float* in, int out_c
 
 // 3x3 stride-1 convolution by Winograd F(4x4, 3x3) (runtime/kernels/winograd_f4x4_3x3.h: the
 // error bound against the direct convolution), the same contract as f32_conv3x3s1p1__generic but
-// weights packed WeightLayout::kWinograd4x4Blocked8 and `scratch` of winograd::scratch_floats(in_c)
-// floats, owned by the caller (the arena) and not shared with a concurrent call.
+// weights packed WeightLayout::kWinograd4x4Blocked8, `scratch` of winograd::scratch_floats(in_c)
+// floats, owned by the caller (the arena) and not shared with a concurrent call, and a range of
+// output tiles instead of rows: only the 4x4 tiles [tile_begin, tile_end) (winograd::tile_count,
+// row-major) of every channel are written (0, tile_count(h, w): all).
 void f32_conv3x3s1p1_wino4x4__generic(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                      const float* bias, float* out, float out_min, float out_max, float* scratch);
+                                      const float* bias, float* out, float out_min, float out_max, int tile_begin,
+                                      int tile_end, float* scratch);
 
 // 1x1 convolution over `pixels` = h*w positions. weights [out_c][in_c], bias [out_c]. out must not
 // overlap in. Only pixels [pixel_begin, pixel_end) of every channel are written (0, pixels: all);
