@@ -11,10 +11,10 @@ namespace xfeat {
 
 struct Extractor::Parts {
   Parts(const GraphDesc& graph, const ExtractorOptions& options)
-      : selector(graph.net_w, graph.net_h, options.capacity),
-        pool(options.threads > 0 ? options.threads : ThreadPool::hardware_threads()) {}
+      : pool(options.threads > 0 ? options.threads : ThreadPool::hardware_threads()),
+        selector(graph.net_w, graph.net_h, options.capacity, &pool) {}
+  ThreadPool pool;  // the graph's layers and the keypoint selection share it
   SparseKeypointSelector selector;
-  ThreadPool pool;
 };
 
 void Extractor::AlignedFree::operator()(uint8_t* p) const {

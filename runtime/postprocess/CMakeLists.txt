@@ -5,6 +5,8 @@ add_library(xfeat_postprocess STATIC
   top_k.cc
   sparse_keypoints.cc)
 target_include_directories(xfeat_postprocess PRIVATE ${PROJECT_SOURCE_DIR})
+# The selection shares its scans and descriptors with the extractor's pool.
+target_link_libraries(xfeat_postprocess PUBLIC xfeat_threads)
 # Scores and descriptors must round like PyTorch's separate mul/add: a fused multiply-add
 # (default on aarch64) would change the last bits and flip near-tied keypoint orders.
 target_compile_options(xfeat_postprocess PRIVATE -ffp-contract=off)

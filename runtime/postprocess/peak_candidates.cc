@@ -24,11 +24,11 @@ bool is_window_maximum(const float* heat, int w, int h, int x, int y) {
 
 }  // namespace
 
-PeakCandidates find_peak_candidates(const float* heat, int w, int h, float threshold,
+PeakCandidates find_peak_candidates(const float* heat, int w, int h, float threshold, int y_begin, int y_end,
                                     int* pixel_index, int capacity) {
-  assert(heat && w > 0 && h > 0 && capacity >= 0);
+  assert(heat && w > 0 && h > 0 && capacity >= 0 && 0 <= y_begin && y_begin <= y_end && y_end <= h);
   PeakCandidates result;
-  for (int y = 0; y < h; ++y) {
+  for (int y = y_begin; y < y_end; ++y) {
     const float* row = heat + y * w;
     for (int x = 0; x < w; ++x) {
       if (!(row[x] > threshold) || !is_window_maximum(heat, w, h, x, y)) continue;

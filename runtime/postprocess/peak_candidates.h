@@ -16,9 +16,11 @@ struct PeakCandidates {
   int found = 0;   // candidates in the heatmap; found > stored means the scratch was too small
 };
 
-// Scans the w x h `heat` plane in row-major order (y, then x) and writes the pixel index
-// y * w + x of each candidate to `pixel_index`, at most `capacity` of them.
-PeakCandidates find_peak_candidates(const float* heat, int w, int h, float threshold,
+// Scans rows [y_begin, y_end) of the w x h `heat` plane in row-major order (y, then x) and writes
+// the pixel index y * w + x of each candidate to `pixel_index`, at most `capacity` of them. The
+// windows reach into the rows around the range (clipped at the plane's border only), so ranges
+// of rows find, together and in order, the candidates of one scan of the plane.
+PeakCandidates find_peak_candidates(const float* heat, int w, int h, float threshold, int y_begin, int y_end,
                                     int* pixel_index, int capacity);
 
 }  // namespace xfeat

@@ -20,7 +20,7 @@ std::vector<int> candidates(const Heat& heat, int capacity = kW * kH,
                             PeakCandidates* counts = nullptr) {
   std::vector<int> pixels(capacity > 0 ? capacity : 1);
   const PeakCandidates found =
-      find_peak_candidates(heat.v.data(), kW, kH, kThreshold, pixels.data(), capacity);
+      find_peak_candidates(heat.v.data(), kW, kH, kThreshold, 0, kH, pixels.data(), capacity);
   if (counts) *counts = found;
   pixels.resize(found.stored);
   return pixels;
@@ -80,6 +80,26 @@ TEST(PeakCandidates, CountsWhatDoesNotFitInsteadOfOverflowing) {
   EXPECT_EQ(counts.stored, 10);
   EXPECT_EQ(counts.found, kW * kH);
   for (int i = 0; i < 10; ++i) EXPECT_EQ(kept[i], i);  // the first ones in row-major order
+}
+
+TEST(PeakCandidates, RowRangesTogetherFindTheWholeScan) {
+  // Peaks suppressed or kept by pixels in the neighbouring range: the windows cross the ranges.
+  Heat heat;
+  heat.set(3, 3, 0.3f);
+  heat.set(4, 5, 0.4f);  // suppresses (3, 3) from the next range
+  heat.set(9, 7, 0.2f);
+  heat.set(10, 8, 0.2f);  // equal: both peaks, one in each range
+  heat.set(1, 11, 0.6f);
+  const std::vector<int> whole = candidates(heat);
+  for (int split : {1, 4, 8, 11}) {
+    std::vector<int> pixels(kW * kH);
+    const PeakCandidates top = find_peak_candidates(heat.v.data(), kW, kH, kThreshold, 0, split, pixels.data(), kW * kH);
+    const PeakCandidates bottom = find_peak_candidates(heat.v.data(), kW, kH, kThreshold, split, kH,
+                                                       pixels.data() + top.stored, kW * kH - top.stored);
+    pixels.resize(top.stored + bottom.stored);
+    EXPECT_EQ(pixels, whole) << "rows split at " << split;
+  }
+  EXPECT_EQ(whole, (std::vector<int>{at(4, 5), at(9, 7), at(10, 8), at(1, 11)}));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "runtime/kernels/generic/kernels.h"
+#include "runtime/threads/thread_pool.h"
 
 namespace xfeat {
 namespace {
@@ -114,6 +115,23 @@ TEST(SparseKeypointSelector, MatchesReferenceOnHandMadeScene) {
   EXPECT_EQ(selector.dropped_candidates(), 0);
 }
 
+TEST(SparseKeypointSelector, SharedWithAPoolGivesTheSameKeypoints) {
+  // Three threads, one band (cell row) each; the descriptors in ranges of keypoints.
+  Scene scene;
+  ThreadPool pool(3);
+  SparseKeypointSelector selector(kW, kH, 64, &pool);
+  expect_matches_reference(run(selector, scene.maps(), 100), kExpectedCount);
+  // A plateau overflows every band's share: the one-scan path, the same as without a pool.
+  for (float& v : scene.heat) v = 0.5f;
+  SparseKeypointSelector alone(kW, kH, 4096), shared(kW, kH, 4096, &pool);
+  const Output a = run(alone, scene.maps(), 4096), b = run(shared, scene.maps(), 4096);
+  ASSERT_EQ(a.count, b.count);
+  EXPECT_EQ(a.xy, b.xy);
+  EXPECT_EQ(a.scores, b.scores);
+  EXPECT_EQ(a.descriptors, b.descriptors);
+  EXPECT_EQ(alone.dropped_candidates(), shared.dropped_candidates());
+}
+
 TEST(SparseKeypointSelector, TopKTruncatesInsideATieInCandidateOrder) {
   Scene scene;
   SparseKeypointSelector selector(kW, kH, 64);
@@ -149,8 +167,10 @@ TEST(SparseKeypointSelector, CountsCandidatesBeyondTheScratch) {
   EXPECT_EQ(selector.dropped_candidates(), kW * kH - 20 * cells);
   EXPECT_GT(out.count, 0);
   EXPECT_LE(out.count, 20 * cells);
-  // 12 bytes per candidate, and the descriptor map interleaved (64 floats per cell).
-  EXPECT_EQ(selector.scratch_bytes(), static_cast<size_t>(20 * cells) * 12 + static_cast<size_t>(cells) * 64 * 4);
+  // 12 bytes per candidate, the descriptor map interleaved (64 floats per cell) and a count per
+  // band (cell row).
+  EXPECT_EQ(selector.scratch_bytes(),
+            static_cast<size_t>(20 * cells) * 12 + static_cast<size_t>(cells) * 64 * 4 + kCellsH * 4);
 }
 
 TEST(SparseKeypointSelector, RejectsMapsOfAnotherSize) {
