@@ -39,7 +39,7 @@ enum class SplitRule {
   kChannels,             // a range of channels of a per-channel op; one call when there is one channel
   kRows,                 // output rows of a single plane
   kElements,             // the flat tensor, for elementwise ops
-  kPlaneRowsOrChannels,  // pooling: output rows of a single plane, channels of several
+  kPlaneRowsOrChannels,  // pooling, resize: output rows of a single plane, channels of several
   // Winograd: output channels or output tiles (winograd::tile_count, every channel), whichever
   // balances better (codegen/emit/op_split.h, winograd_split_work), in at most kScratchSlots ranges
   // (grain rounded up to make it so): kernels with arena scratch, one slot per range (range b's slot

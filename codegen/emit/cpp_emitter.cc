@@ -79,15 +79,19 @@ std::string emit_op(const Graph& g, const Op& op, const PackedWeights& weights, 
       s << fn << count(out.h) << ", " << out.w << ", frame"
         << (split.split() ? " + b * stride_bytes" : "") << ", stride_bytes, 255.0f, " << o << off(out.w) << ");";
       break;
-    case OpKind::kResizeBilinear:  // channels
-      s << fn << count(in->c) << ", " << in->h << ", " << in->w << ", " << i0
-        << off(in->h * in->w) << ", " << out.h << ", " << out.w << ", " << o << off(out.h * out.w) << ");";
+    case OpKind::kResizeBilinear:
+      if (split.dim == SplitDim::kRows)  // one plane: the kernel's output rows [b, e)
+        s << fn << "1, " << in->h << ", " << in->w << ", " << i0 << ", " << out.h << ", " << out.w << ", " << o
+          << ", b, e);";
+      else  // channels
+        s << fn << count(in->c) << ", " << in->h << ", " << in->w << ", " << i0 << off(in->h * in->w) << ", "
+          << out.h << ", " << out.w << ", " << o << off(out.h * out.w) << ", 0, " << out.h << ");";
       break;
     case OpKind::kResizeBilinearScaled: {
       // F.interpolate(scale_factor=s) reads the source at float(1 / s) per output pixel.
       const std::string ratio = float_literal(static_cast<float>(1.0 / op.scale_factor));
       s << fn << in->c << ", " << in->h << ", " << in->w << ", " << i0
-        << ", " << out.h << ", " << out.w << ", " << ratio << ", " << ratio << ", " << o << ");";
+        << ", " << out.h << ", " << out.w << ", " << ratio << ", " << ratio << ", " << o << ", 0, " << out.h << ");";
       break;
     }
     case OpKind::kInstanceNorm:  // channels

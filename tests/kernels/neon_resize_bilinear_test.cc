@@ -35,12 +35,18 @@ void compare(int c, int in_h, int in_w, int out_h, int out_w, float ratio_y, flo
   fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
   const size_t n = static_cast<size_t>(c) * out_h * out_w;
   GuardedBuffer expected(n, kOutputGuard), got(n, kOutputGuard);
+  // The NEON kernel in two row ranges (the threads' split), cut off the middle: the same bits.
+  const int cut = out_h / 3;
   if (ratio_y == 0.0f) {
-    f32_resize_bilinear__generic(c, in_h, in_w, in.data(), out_h, out_w, expected.data());
-    f32_resize_bilinear__neon_x4(c, in_h, in_w, in.data(), out_h, out_w, got.data());
+    f32_resize_bilinear__generic(c, in_h, in_w, in.data(), out_h, out_w, expected.data(), 0, out_h);
+    f32_resize_bilinear__neon_x4(c, in_h, in_w, in.data(), out_h, out_w, got.data(), 0, cut);
+    f32_resize_bilinear__neon_x4(c, in_h, in_w, in.data(), out_h, out_w, got.data(), cut, out_h);
   } else {
-    f32_resize_bilinear_scaled__generic(c, in_h, in_w, in.data(), out_h, out_w, ratio_y, ratio_x, expected.data());
-    f32_resize_bilinear_scaled__neon_x4(c, in_h, in_w, in.data(), out_h, out_w, ratio_y, ratio_x, got.data());
+    f32_resize_bilinear_scaled__generic(c, in_h, in_w, in.data(), out_h, out_w, ratio_y, ratio_x, expected.data(), 0,
+                                        out_h);
+    f32_resize_bilinear_scaled__neon_x4(c, in_h, in_w, in.data(), out_h, out_w, ratio_y, ratio_x, got.data(), 0, cut);
+    f32_resize_bilinear_scaled__neon_x4(c, in_h, in_w, in.data(), out_h, out_w, ratio_y, ratio_x, got.data(), cut,
+                                        out_h);
   }
   ASSERT_TRUE(got.guards_intact()) << what;
   for (size_t i = 0; i < n; ++i) {

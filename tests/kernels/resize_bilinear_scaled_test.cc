@@ -40,7 +40,7 @@ void expect_matches_torch(int c, int in_h, int in_w, double scale, const float (
   const std::vector<float> in = pattern(static_cast<size_t>(c) * in_h * in_w);
   GuardedBuffer out(N, kOutputGuard);
   f32_resize_bilinear_scaled__generic(c, in_h, in_w, in.data(), out_h, out_w, ratio_of(scale), ratio_of(scale),
-                                      out.data());
+                                      out.data(), 0, out_h);
   ASSERT_TRUE(out.guards_intact()) << shape(c, in_h, in_w, scale);
   for (size_t i = 0; i < N; ++i)
     ASSERT_NEAR(out[i], expected[i], kTorchTolerance) << shape(c, in_h, in_w, scale) << " at " << i;
@@ -59,7 +59,7 @@ void expect_matches_reference(int c, int in_h, int in_w, double scale) {
   fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
   GuardedBuffer out(static_cast<size_t>(c) * out_h * out_w, kOutputGuard);
   f32_resize_bilinear_scaled__generic(c, in_h, in_w, in.data(), out_h, out_w, ratio_of(scale), ratio_of(scale),
-                                      out.data());
+                                      out.data(), 0, out_h);
   ASSERT_TRUE(out.guards_intact()) << shape(c, in_h, in_w, scale);
   std::vector<double> ref;
   reference::resize_bilinear_with_ratio(c, in_h, in_w, in.data(), out_h, out_w, ratio_of(scale), ratio_of(scale), ref);
@@ -86,7 +86,7 @@ TEST(F32ResizeBilinearScaledGeneric, RatioOneIsACopy) {
   GuardedBuffer in(3 * 7 * 9);
   fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
   GuardedBuffer out(in.size(), kOutputGuard);
-  f32_resize_bilinear_scaled__generic(3, 7, 9, in.data(), 7, 9, 1.0f, 1.0f, out.data());
+  f32_resize_bilinear_scaled__generic(3, 7, 9, in.data(), 7, 9, 1.0f, 1.0f, out.data(), 0, 7);
   ASSERT_TRUE(out.guards_intact());
   for (size_t i = 0; i < in.size(); ++i) ASSERT_EQ(out[i], in[i]) << "at " << i;
 }

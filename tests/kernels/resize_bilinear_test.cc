@@ -32,7 +32,7 @@ void expect_matches_torch(int c, int in_h, int in_w, int out_h, int out_w, const
   ASSERT_EQ(N, static_cast<size_t>(c) * out_h * out_w);
   const std::vector<float> in = pattern(static_cast<size_t>(c) * in_h * in_w);
   GuardedBuffer out(N, kOutputGuard);
-  f32_resize_bilinear__generic(c, in_h, in_w, in.data(), out_h, out_w, out.data());
+  f32_resize_bilinear__generic(c, in_h, in_w, in.data(), out_h, out_w, out.data(), 0, out_h);
   ASSERT_TRUE(out.guards_intact()) << shape(c, in_h, in_w, out_h, out_w);
   for (size_t i = 0; i < N; ++i) {
     ASSERT_NEAR(out[i], expected[i], kTorchTolerance) << shape(c, in_h, in_w, out_h, out_w) << " at " << i;
@@ -55,7 +55,7 @@ void expect_matches_reference(int c, int in_h, int in_w, int out_h, int out_w) {
   GuardedBuffer in(static_cast<size_t>(c) * in_h * in_w);
   fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
   GuardedBuffer out(static_cast<size_t>(c) * out_h * out_w, kOutputGuard);
-  f32_resize_bilinear__generic(c, in_h, in_w, in.data(), out_h, out_w, out.data());
+  f32_resize_bilinear__generic(c, in_h, in_w, in.data(), out_h, out_w, out.data(), 0, out_h);
   ASSERT_TRUE(out.guards_intact()) << shape(c, in_h, in_w, out_h, out_w);
   std::vector<double> ref;
   reference::resize_bilinear(c, in_h, in_w, in.data(), out_h, out_w, ref);

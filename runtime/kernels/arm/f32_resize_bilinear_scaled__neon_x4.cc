@@ -8,7 +8,8 @@
 // stack row (top = l0 * x0 + l1 * x1), then two such rows are blended into an output row (out =
 // l0y * top + l1y * bottom, 4 columns per vmulq + vfmaq). The last two interpolated rows are kept,
 // so each source row is interpolated once per channel and chunk (an upsample by 2 interpolates half
-// as many rows as it writes; the generic kernel interpolates two per output row).
+// as many rows as it writes; the generic kernel interpolates two per output row). A row range
+// starts with no row kept: the same interpolations, so the same bits, whatever the range.
 // Gather along x, per group of 4 output columns: when the group's taps lie in 8 consecutive source
 // columns inside the row (always for a ratio below 2: every XFeat resize, but near the row's end),
 // one 8-float window is loaded and two table lookups (vqtbl2q_u8, byte indices precomputed per
@@ -134,8 +135,9 @@ void blend_rows(const float* top, const float* bottom, float l0, float l1, int c
 }  // namespace
 
 void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
-                                         float ratio_y, float ratio_x, float* out) {
+                                         float ratio_y, float ratio_x, float* out, int row_begin, int row_end) {
   assert(resize_bilinear_args_valid(c, in_h, in_w, in, out_h, out_w, ratio_y, ratio_x, out));
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= out_h);
   ColumnGroup groups[kGroups];
   ResizeTap rows[kRowBlock];
   alignas(16) float along_x[2][kColumnChunk];  // the last two interpolated source rows
@@ -143,8 +145,8 @@ void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float*
   for (int x_begin = 0; x_begin < out_w; x_begin += kColumnChunk) {
     const int x_count = std::min(kColumnChunk, out_w - x_begin);
     const int group_count = column_groups(x_begin, x_count, in_w, ratio_x, groups);
-    for (int y_begin = 0; y_begin < out_h; y_begin += kRowBlock) {
-      const int y_count = std::min(kRowBlock, out_h - y_begin);
+    for (int y_begin = row_begin; y_begin < row_end; y_begin += kRowBlock) {
+      const int y_count = std::min(kRowBlock, row_end - y_begin);
       for (int i = 0; i < y_count; ++i) rows[i] = resize_bilinear_tap(y_begin + i, in_h, ratio_y);
       for (int ch = 0; ch < c; ++ch) {
         const float* src = in + static_cast<size_t>(ch) * in_h * in_w;

@@ -82,10 +82,12 @@ void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, flo
 
 // Bilinear resize (see f32_resize_bilinear__generic / f32_resize_bilinear_scaled__generic), 4 output
 // columns per iteration: rows interpolated along x once each (the last two kept), then blended.
-// Stack: under 7 KiB of tap tables and rows.
-void f32_resize_bilinear__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float* out);
+// Output rows [row_begin, row_end) only, as the generic kernels. Stack: under 7 KiB of tap tables
+// and rows.
+void f32_resize_bilinear__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float* out,
+                                  int row_begin, int row_end);
 void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
-                                         float ratio_y, float ratio_x, float* out);
+                                         float ratio_y, float ratio_x, float* out, int row_begin, int row_end);
 
 // Lucas–Kanade on one point and level, as f32_lk_template__generic and f32_lk_iterate__generic:
 // the window four pixels at a time.

@@ -27,8 +27,9 @@ constexpr int kColumnChunk = 64;
 }  // namespace
 
 void f32_resize_bilinear_scaled__generic(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
-                                         float ratio_y, float ratio_x, float* out) {
+                                         float ratio_y, float ratio_x, float* out, int row_begin, int row_end) {
   assert(resize_bilinear_args_valid(c, in_h, in_w, in, out_h, out_w, ratio_y, ratio_x, out));
+  assert(0 <= row_begin && row_begin <= row_end && row_end <= out_h);
   const size_t in_plane = static_cast<size_t>(in_h) * in_w;
   const size_t out_plane = static_cast<size_t>(out_h) * out_w;
 
@@ -36,7 +37,7 @@ void f32_resize_bilinear_scaled__generic(int c, int in_h, int in_w, const float*
   for (int x_begin = 0; x_begin < out_w; x_begin += kColumnChunk) {
     const int x_count = std::min(kColumnChunk, out_w - x_begin);
     for (int i = 0; i < x_count; ++i) columns[i] = resize_bilinear_tap(x_begin + i, in_w, ratio_x);
-    for (int y = 0; y < out_h; ++y) {
+    for (int y = row_begin; y < row_end; ++y) {
       const ResizeTap row = resize_bilinear_tap(y, in_h, ratio_y);
       for (int ch = 0; ch < c; ++ch) {
         const float* row0 = in + ch * in_plane + static_cast<size_t>(row.i0) * in_w;

@@ -48,15 +48,16 @@ void f32_conv1x1__generic(int in_c, int pixels, const float* in, int out_c, cons
 void f32_avgpool4x4s4__generic(int c, int h, int w, const float* in, float* out);
 
 // Bilinear resize with PyTorch's align_corners=False rule (source = (dst + 0.5) * in/out - 0.5,
-// clamped at 0, computed in double as ATen does), per channel. in and out must not overlap.
+// clamped at 0, computed in double as ATen does), per channel. in and out must not overlap. Only
+// output rows [row_begin, row_end) of every channel are written (0, out_h: all).
 void f32_resize_bilinear__generic(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
-                                  float* out);
+                                  float* out, int row_begin, int row_end);
 
 // The same with explicit source-per-destination ratios, as F.interpolate(scale_factor=s) runs it:
 // ratio = float(1.0 / s), output size floor(in * s) (not in/out: 480 * 0.6 -> 288 reads with
 // 1/0.6 rounded to float). f32_resize_bilinear is ratio = float(in) / out.
 void f32_resize_bilinear_scaled__generic(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
-                                         float ratio_y, float ratio_x, float* out);
+                                         float ratio_y, float ratio_x, float* out, int row_begin, int row_end);
 
 // 8-bit grey to fp32 divided by `divisor` (255 for the network input): a true division, as the
 // reference's `.float() / 255.0`; multiplying by 1/255 differs for half the byte values.
