@@ -62,25 +62,38 @@ TileBlock make_block(int first, int count, int tiles_x) {
   return b;
 }
 
-// dst[i] = image row `src` (nullptr: all padding) at column x0 + i, zero outside 0..w-1, i < n.
-void copy_row(const float* src, int w, int x0, int n, float* dst) {
+// Image columns x .. x + 3 of row `src`, zero outside 0..w-1.
+inline float32x4_t load_columns(const float* src, int w, int x) {
+  if (x >= 0 && x + 4 <= w) return vld1q_f32(src + x);
+  float lanes[4];
+  for (int k = 0; k < 4; ++k) lanes[k] = x + k >= 0 && x + k < w ? src[x + k] : 0.0f;
+  return vld1q_f32(lanes);
+}
+
+// The panels of a run of n consecutive tiles of one tile row: lo[i] = image row `src` (nullptr:
+// all padding) at column x0 + i, hi[i] at column x0 + 4 + i, zero outside 0..w-1, i < 4n. hi is lo
+// 4 columns on, so each 4 columns are loaded once and stored twice.
+void copy_run(const float* src, int w, int x0, int n, float* lo, float* hi) {
+  const int floats = kTile * n;
   if (src == nullptr) {
-    std::fill(dst, dst + n, 0.0f);
+    std::fill(lo, lo + floats, 0.0f);
+    std::fill(hi, hi + floats, 0.0f);
     return;
   }
-  const int begin = std::min(std::max(-x0, 0), n), end = std::max(std::min(w - x0, n), begin);
-  int i = 0;
-  for (; i < begin; ++i) dst[i] = 0.0f;
-  for (; i + 4 <= end; i += 4) vst1q_f32(dst + i, vld1q_f32(src + x0 + i));
-  for (; i < end; ++i) dst[i] = src[x0 + i];
-  for (; i < n; ++i) dst[i] = 0.0f;
+  float32x4_t v = load_columns(src, w, x0);
+  for (int i = 0; i < floats; i += kTile) {
+    const float32x4_t next = load_columns(src, w, x0 + i + kTile);
+    vst1q_f32(lo + i, v);
+    vst1q_f32(hi + i, next);
+    v = next;
+  }
 }
 
 // V[36][in_c][12] of the block's tiles. Per channel and input row r of the tiles, two panels: lo
 // holds columns 0-3 of tile i at 4i..4i+3, hi its columns 4-5 at 4i, 4i+1 (4i+2, 4i+3 are the next
 // ones, unused), so one vld4q of each de-interleaves the 6 columns of 4 tiles. Within a row of
 // tiles both are contiguous copies of the image row (hi 4 columns on), so each run of tiles of
-// one tile row is two row copies.
+// one tile row is one pass over the image row (copy_run).
 void transform_input(int in_c, int h, int w, const float* in, const TileBlock& b, float* v) {
   float lo[kInputTile][kTile * kBlockTiles], hi[kInputTile][kTile * kBlockTiles];
   const size_t plane = static_cast<size_t>(h) * w;
@@ -92,8 +105,7 @@ void transform_input(int in_c, int h, int w, const float* in, const TileBlock& b
       for (int r = 0; r < kInputTile; ++r) {
         const int y = b.oy[i] - 1 + r;
         const float* row = y >= 0 && y < h ? src + static_cast<size_t>(y) * w : nullptr;
-        copy_row(row, w, b.ox[i] - 1, kTile * n, lo[r] + kTile * i);
-        copy_row(row, w, b.ox[i] + 3, kTile * n, hi[r] + kTile * i);
+        copy_run(row, w, b.ox[i] - 1, n, lo[r] + kTile * i, hi[r] + kTile * i);
       }
       i += n;
     }
