@@ -17,6 +17,11 @@ long long busiest_units(long long units) {
 
 long long round_up(long long v, long long step) { return (v + step - 1) / step * step; }
 
+// A direct 3x3 kernel's panel copy per float, in its multiply-adds: at one thread the NEON panels
+// took 5.7 (stride 1) and 8.8 (stride 2) estimated A53 cycles per copied float, the tiles 0.48 per
+// multiply-add (block3.0), so 12 to 18.
+constexpr double kPanelCopyMacs = 15.0;
+
 // The input transform's cost per transformed float (V), in GEMM multiply-adds: at one thread the
 // NEON kernel's row copies and transforms took 28.0M estimated A53 cycles for 2.6M floats of V, its
 // GEMM and output transform 69.0M for 129M multiply-adds (bench/README.md, "Winograd 3x3").
@@ -66,9 +71,9 @@ ConvSplitWork conv_split_work(const Graph& g, const Op& op, int channel_grain) {
   const Buffer& in = g.buffers[op.inputs[0]];
   const double macs = static_cast<double>(op.macs);
   // The 3x3 kernels copy three input rows of every input channel per output row into their panel
-  // (neon_conv3x3_panel.h, avx512_conv3x3_rows.h): in_c * 3 floats per output pixel, costed as
-  // one multiply-add each. A 1x1 kernel reads its input in place.
-  const double pack = op.kind == OpKind::kConv1x1 ? 0.0 : 3.0 * in.c * out.h * out.w;
+  // (neon_conv3x3_panel.h, avx512_conv3x3_rows.h): in_c * 3 floats per output pixel, costed
+  // kPanelCopyMacs each. A 1x1 kernel reads its input in place.
+  const double pack = op.kind == OpKind::kConv1x1 ? 0.0 : kPanelCopyMacs * 3.0 * in.c * out.h * out.w;
   const long long channel_units = (out.c + channel_grain - 1) / channel_grain;
   ConvSplitWork w;
   // A channel range computes its channels' share of the multiply-adds and packs the whole input.

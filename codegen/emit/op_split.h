@@ -47,7 +47,7 @@ constexpr int kSplitThreads = 4;
 OpSplit choose_split(const Graph& g, const Op& op, const KernelConfig& kernel);
 
 // A convolution's work on the busiest of kSplitThreads threads, in multiply-adds (the panel
-// packing of 3x3 kernels counted as one per copied float), split by output channels (ranges of
+// packing of 3x3 kernels counted as 15 per copied float, op_split.cc), split by output channels (ranges of
 // `channel_grain`) or by output rows (1x1: pixels). SplitRule::kOutChannelsOrRows takes the
 // smaller; ties go to channels.
 struct ConvSplitWork {

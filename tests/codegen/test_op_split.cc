@@ -1,7 +1,7 @@
 // How the generator shares each op among threads (codegen/emit/op_split.h) on the 480x360 graph:
-// full-resolution and few-channel direct convolutions by output rows, the 128-channel block5 by
-// output channels, the Winograd layers by output tiles (per scratch slot; block5's 12 tiles by
-// output channels), one-channel 1x1 heads by pixels, and
+// the direct 3x3 convolutions by output rows (a channel range would copy the whole input into its
+// panels), the wide 1x1 layers by output channels, the Winograd layers by output tiles (per
+// scratch slot; block5's 12 tiles by output channels), one-channel 1x1 heads by pixels, and
 // the ops that ran on one thread (softmax heatmap, space_to_depth, l2norm, the frame's instance
 // norm) split too; and the emitted calls pass the range to the kernel instead of offsetting
 // channels.
@@ -30,10 +30,10 @@ std::map<std::string, OpSplit> splits_by_label(const Graph& g) {
 TEST(OpSplit, ConvolutionsTakeTheBetterBalancedDimension) {
   const Graph g = build_xfeat_graph(480, 360);
   const auto splits = splits_by_label(g);
-  // The direct kernels (block1's few channels, the stride-2 layers): rows or output channels.
-  for (const char* rows : {"block1.0", "block1.1", "block1.2", "block1.3", "block3.0"})
+  // The direct 3x3 kernels (block1's few channels, the stride-2 layers): rows; 1x1: channels.
+  for (const char* rows : {"block1.0", "block1.1", "block1.2", "block1.3", "block3.0", "block4.0", "block5.0"})
     EXPECT_EQ(splits.at(rows).dim, SplitDim::kRows) << rows;
-  for (const char* channels : {"block4.0", "block5.0"})
+  for (const char* channels : {"block3.2", "block5.3", "keypoint_head.0"})
     EXPECT_EQ(splits.at(channels).dim, SplitDim::kOutChannels) << channels;
   // The Winograd layers (16+ channels, stride 1): output tiles, one arena scratch slot per range;
   // a channel range would transform the whole input on every thread. Block5 has 12 tiles, one GEMM
