@@ -62,7 +62,7 @@ const size_t kOpConfigCount = std::size(kOpConfigs);
 // in no graph (the fine_matcher splits its rows itself).
 const KernelConfig kKernelConfigs[] = {
     // op                           isa           function                                layout                          mr  nr  split                        grain              header
-    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1_wino4x4__neon_8x12", WeightLayout::kWinograd4x4Blocked8, 8, 12, SplitRule::kOutChannelsPerScratchSlot, kConvChannelGrain, kNeonHeader, winograd_serves, winograd_scratch},
+    {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1_wino4x4__neon_8x12", WeightLayout::kWinograd4x4Blocked8, 8, 12, SplitRule::kOutChannelsOrTilesPerScratchSlot, kConvChannelGrain, kNeonHeader, winograd_serves, winograd_scratch},
     {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
     {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
     {OpKind::kConv3x3s1, Isa::kGeneric, "f32_conv3x3s1p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
@@ -81,8 +81,8 @@ const KernelConfig kKernelConfigs[] = {
     {OpKind::kSoftmaxHeatmap8, Isa::kNeon, "f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw, 0, 4, SplitRule::kCellRows, 1, kNeonHeader, nullptr, nullptr},
     {OpKind::kSoftmaxHeatmap8, Isa::kGeneric, "f32_softmax_heatmap8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
 
-    {OpKind::kResizeBilinear, Isa::kNeon, "f32_resize_bilinear__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kChannels, 1, kNeonHeader, nullptr, nullptr},
-    {OpKind::kResizeBilinear, Isa::kGeneric, "f32_resize_bilinear__generic", WeightLayout::kOihw, 0, 1, SplitRule::kChannels, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kResizeBilinear, Isa::kNeon, "f32_resize_bilinear__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kPlaneRowsOrChannels, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kResizeBilinear, Isa::kGeneric, "f32_resize_bilinear__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kResizeBilinearScaled, Isa::kNeon, "f32_resize_bilinear_scaled__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kNone, 1, kNeonHeader, nullptr, nullptr},
     {OpKind::kResizeBilinearScaled, Isa::kGeneric, "f32_resize_bilinear_scaled__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 

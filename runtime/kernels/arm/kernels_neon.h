@@ -56,10 +56,12 @@ void f32_conv3x3s2p1__neon_8x12(int in_c, int h, int w, const float* in, int out
 
 // 3x3 stride-1 convolution by Winograd F(4x4, 3x3) (see f32_conv3x3s1p1_wino4x4__generic; error
 // bound against the direct convolution in runtime/kernels/winograd_f4x4_3x3.h): 8 output channels
-// x 12 tiles per GEMM register tile. Weights kWinograd4x4Blocked8; `scratch` of
-// winograd::scratch_floats(in_c) floats, the caller's. Stack: 2.3 KiB of input panels.
+// x 12 tiles per GEMM register tile. Weights kWinograd4x4Blocked8; output tiles [tile_begin,
+// tile_end) only; `scratch` of winograd::scratch_floats(in_c) floats, the caller's. Stack: 2.3 KiB
+// of input panels.
 void f32_conv3x3s1p1_wino4x4__neon_8x12(int in_c, int h, int w, const float* in, int out_c, const float* weights,
-                                        const float* bias, float* out, float out_min, float out_max, float* scratch);
+                                        const float* bias, float* out, float out_min, float out_max, int tile_begin,
+                                        int tile_end, float* scratch);
 
 // 1x1 convolution (GEMM) over `pixels` positions: 8 output channels x 12 pixels per tile;
 // pixels [pixel_begin, pixel_end) only, as the generic kernel.
@@ -80,10 +82,12 @@ void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, flo
 
 // Bilinear resize (see f32_resize_bilinear__generic / f32_resize_bilinear_scaled__generic), 4 output
 // columns per iteration: rows interpolated along x once each (the last two kept), then blended.
-// Stack: under 7 KiB of tap tables and rows.
-void f32_resize_bilinear__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float* out);
+// Output rows [row_begin, row_end) only, as the generic kernels. Stack: under 7 KiB of tap tables
+// and rows.
+void f32_resize_bilinear__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float* out,
+                                  int row_begin, int row_end);
 void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
-                                         float ratio_y, float ratio_x, float* out);
+                                         float ratio_y, float ratio_x, float* out, int row_begin, int row_end);
 
 // Lucas–Kanade on one point and level, as f32_lk_template__generic and f32_lk_iterate__generic:
 // the window four pixels at a time.
