@@ -168,6 +168,11 @@ void lk_iterate(const LkPlane& cur, const LkTemplate& t, float guess_x, float gu
   }
   r.status = kLkMaxIterations;
   float prev_dx = 0, prev_dy = 0;
+  // The last window's sums: its correlation is the result's, computed once after the loop (a
+  // division and a square root per iteration otherwise, for a value every later one overwrites).
+  LkWindowSums last;
+  float last_var_j = 0;
+  bool last_textured = false;
   for (int it = 0; it < params.max_iterations; ++it) {
     if (!lk_in_view(cur, r.x, r.y)) {
       r.status = kLkOutOfView;
@@ -178,8 +183,7 @@ void lk_iterate(const LkPlane& cur, const LkTemplate& t, float guess_x, float gu
     const float var_j = s.jj / area - mean_j * mean_j;
     const bool textured = var_j > 1e-6f * (t.variance + 1.0f);
     const float gain = textured ? std::sqrt(t.variance / var_j) : 1.0f;
-    const float covariance = (s.ij - t.mean * s.j) / area;  // sum of (I - mean) (J - mean) / area
-    r.correlation = textured && t.variance > 0 ? covariance / std::sqrt(t.variance * var_j) : 0.0f;
+    last = s, last_var_j = var_j, last_textured = textured;
     const float bx = gain * (s.gxj - mean_j * t.sum_gx) - t.sum_gxi;
     const float by = gain * (s.gyj - mean_j * t.sum_gy) - t.sum_gyi;
     const float dx = -(t.inv_a11 * bx + t.inv_a12 * by);
@@ -197,6 +201,10 @@ void lk_iterate(const LkPlane& cur, const LkTemplate& t, float guess_x, float gu
       break;
     }
     prev_dx = dx, prev_dy = dy;
+  }
+  if (r.iterations > 0) {
+    const float covariance = (last.ij - t.mean * last.j) / area;  // sum of (I - mean) (J - mean) / area
+    r.correlation = last_textured && t.variance > 0 ? covariance / std::sqrt(t.variance * last_var_j) : 0.0f;
   }
   *result = r;
 }
