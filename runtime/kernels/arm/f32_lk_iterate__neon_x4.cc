@@ -1,9 +1,17 @@
 // NEON Lucas–Kanade iterations: the generic kernel's loop (lk_iterate, lk_refine.h) with the
-// window sums four pixels at a time over whole rows of vectors (lk_window_row; a lane mask keeps
-// the pixels past the window out of every sum). Two vectors a step
-// into two sets of running sums, and each bilinear sample as two independent halves: the A53
-// issues in order, and one chain of dependent FMAs per step would stall it on every result.
-// Sums in another order than the generic kernel: tested against it within a tolerance
+// window sums four pixels at a time over whole rows of vectors (lk_window_row), the bilinear
+// sampling separable: each source row is blended horizontally once, u = (1 - ax) I[i] + ax I[i + 1]
+// and centred, c = u - mean, and window row j is the vertical blend (1 - ay) c_j + ay c_j+1 of two
+// of them, so a source row is loaded and blended once for the two window rows it belongs to. The
+// last vector's pixels past the window get zero weights and bias: their sample is 0, out of every
+// sum without a mask.
+//
+// The columns go in strips of two vectors (one for the last of an odd count), each strip's rows in
+// inline assembly, a software pipeline whose steps issue loads, then FADD/FMUL, then FMLAs: the
+// in-order A53's estimate lets no instruction complete before an earlier one, so every load or
+// FADD after an FMLA waits for it, and GCC's scheduling of the same steps in intrinsics, which
+// interleaves them, costs 1.9x the estimated cycles.
+// Samples and sums round otherwise than the generic kernel's: tested against it within a tolerance
 // (tests/kernels/neon_lk_test.cc).
 #include <arm_neon.h>
 
@@ -15,16 +23,113 @@
 namespace xfeat::kernels {
 namespace {
 
-struct Sums {
-  float32x4_t j, jj, ij, gx, gy;
+// Horizontal blend weights and bias (-mean) of one vector of a strip.
+struct Horizontal {
+  float32x4_t w0, w1, bias;
 };
 
-inline void accumulate(Sums& s, float32x4_t v, const float* values, const float* gx, const float* gy) {
-  s.j = vaddq_f32(s.j, v);
-  s.jj = vfmaq_f32(s.jj, v, v);
-  s.ij = vfmaq_f32(s.ij, vld1q_f32(values), v);
-  s.gx = vfmaq_f32(s.gx, vld1q_f32(gx), v);
-  s.gy = vfmaq_f32(s.gy, vld1q_f32(gy), v);
+// The template's three row pointers.
+struct TemplateRows {
+  const float *values, *gx, *gy;
+  TemplateRows at(ptrdiff_t offset) const { return {values + offset, gx + offset, gy + offset}; }
+};
+
+// A strip's weights, in the order add_strip_sums loads them: w0, w1 and bias of its vectors a and
+// b, and the vertical weights.
+struct StripWeights {
+  Horizontal a, b;
+  float32x4_t wy0, wy1;
+};
+
+// The window's running sums, in the order the strips load and store them (j of vectors a and b
+// apart): in memory, as the strips' assembly uses every vector register.
+struct StripSums {
+  float32x4_t ja, jb, jj, ij, gx, gy;
+};
+
+// One step k of a strip's pipeline over its rows, in the order the in-order A53's estimate needs
+// (no instruction completes before an earlier one, so a load or FADD after an FMLA waits for it):
+// loads of source row k + 2 and (but in the _PRE steps that fill the pipeline) of template row
+// k - 1; FADD/FMUL: p = wy0 c_k, c_k+1 = u_k+1 + bias, u' = w0 I, (but _PRE) j += v_k-1; FMLA: (but
+// _PRE) the sums of v_k-1, u_k+2 = u' + w1 I[+1], v_k = p + wy1 c_k+1. Every operand comes from an
+// earlier step or an earlier phase: none waits. v_k-1 is in Q, v_k goes to P, and the next step
+// swaps them, so no register is moved.
+// Registers, vector a (b): I v8 (v9), I[+1] v10 (v11), the template's v12 (v13), v14 (v15), v30
+// (v31); u v0 (v1), c v2 (v3); w0, w1, bias v16-v18 (v19-v21); j v24 (v25). wy0, wy1 v22, v23;
+// jj, ij, gx, gy v26-v29. Q and P: v4 (v5), v6 (v7) or the other way round.
+#define LK_SRC_A "ldr q8, [%[src]]\n\tldur q10, [%[src], #4]\n\t"
+#define LK_SRC_AB "ldp q8, q9, [%[src]]\n\tldur q10, [%[src], #4]\n\tldur q11, [%[src], #20]\n\t"
+#define LK_TPL_A "ldr q12, [%[tv]]\n\tldr q14, [%[tgx]]\n\tldr q30, [%[tgy]]\n\t"
+#define LK_TPL_AB "ldp q12, q13, [%[tv]]\n\tldp q14, q15, [%[tgx]]\n\tldp q30, q31, [%[tgy]]\n\t"
+#define LK_NEXT_SRC "add %[src], %[src], %[stride]\n\t"
+#define LK_NEXT_TPL \
+  "add %[tv], %[tv], %[t_stride]\n\tadd %[tgx], %[tgx], %[t_stride]\n\tadd %[tgy], %[tgy], %[t_stride]\n\t"
+#define LK_FADD(P, U, C, I, W0, BIAS) \
+  "fmul " P ".4s, " C ".4s, v22.4s\n\tfadd " C ".4s, " U ".4s, " BIAS ".4s\n\tfmul " U ".4s, " I ".4s, " W0 ".4s\n\t"
+#define LK_FADD_A(P) LK_FADD(P, "v0", "v2", "v8", "v16", "v18")
+#define LK_FADD_B(P) LK_FADD(P, "v1", "v3", "v9", "v19", "v21")
+#define LK_J(J, Q) "fadd " J ".4s, " J ".4s, " Q ".4s\n\t"
+#define LK_SUMS(Q, T, GX, GY)                                                                                  \
+  "fmla v26.4s, " Q ".4s, " Q ".4s\n\tfmla v27.4s, " T ".4s, " Q ".4s\n\tfmla v28.4s, " GX ".4s, " Q ".4s\n\t" \
+  "fmla v29.4s, " GY ".4s, " Q ".4s\n\t"
+#define LK_FMLA(U, I1, W1, P, C) "fmla " U ".4s, " I1 ".4s, " W1 ".4s\n\tfmla " P ".4s, " C ".4s, v23.4s\n\t"
+#define LK_FMLA_A(P) LK_FMLA("v0", "v10", "v17", P, "v2")
+#define LK_FMLA_B(P) LK_FMLA("v1", "v11", "v20", P, "v3")
+// Steps of one vector (a) and of two (a, b); Q0/P0 vector a's, Q1/P1 vector b's.
+#define LK_STEP_A_PRE(P0) LK_SRC_A LK_NEXT_SRC LK_FADD_A(P0) LK_FMLA_A(P0)
+#define LK_STEP_A(Q0, P0, INT)                                                  \
+  LK_SRC_A LK_TPL_A LK_NEXT_SRC LK_NEXT_TPL INT LK_FADD_A(P0) LK_J("v24", Q0) \
+  LK_SUMS(Q0, "v12", "v14", "v30") LK_FMLA_A(P0)
+#define LK_STEP_AB_PRE(P0, P1) LK_SRC_AB LK_NEXT_SRC LK_FADD_A(P0) LK_FADD_B(P1) LK_FMLA_A(P0) LK_FMLA_B(P1)
+#define LK_STEP_AB(Q0, Q1, P0, P1, INT)                                                                         \
+  LK_SRC_AB LK_TPL_AB LK_NEXT_SRC LK_NEXT_TPL INT LK_FADD_A(P0) LK_FADD_B(P1) LK_J("v24", Q0) LK_J("v25", Q1) \
+  LK_SUMS(Q0, "v12", "v14", "v30") LK_FMLA_A(P0) LK_FMLA_B(P1) LK_SUMS(Q1, "v13", "v15", "v31")
+// The pipeline over a strip's n (odd) window rows: steps -2..0 fill it (c_0, c_1 and v_0), step 1
+// sums v_0, then pairs of steps; the last reads source row n + 2, within lk_required_pad.
+#define LK_STRIP_ASM(PRE_A, PRE_B, STEP_A, STEP_B)                                                               \
+  "ld1 {v16.4s, v17.4s, v18.4s, v19.4s}, [%[w]], #64\n\t"                                                      \
+  "ld1 {v20.4s, v21.4s, v22.4s, v23.4s}, [%[w]]\n\t"                                                           \
+  "ld1 {v24.4s, v25.4s, v26.4s, v27.4s}, [%[sums]]\n\t"                                                     \
+  "ldp q28, q29, [%[sums], #64]\n\t" PRE_A PRE_B PRE_A STEP_B("") "1:\n\t"                                      \
+  STEP_A("subs %w[pairs], %w[pairs], #1\n\t")                                                                  \
+  STEP_B("") "b.ne 1b\n\t"                                                                                      \
+  "st1 {v24.4s, v25.4s, v26.4s, v27.4s}, [%[sums]]\n\t"                                                     \
+  "stp q28, q29, [%[sums], #64]\n\t"
+#define LK_PRE_A LK_STEP_A_PRE("v6")
+#define LK_PRE_B LK_STEP_A_PRE("v4")
+#define LK_A(INT) LK_STEP_A("v4", "v6", INT)
+#define LK_B(INT) LK_STEP_A("v6", "v4", INT)
+#define LK_PRE_AB LK_STEP_AB_PRE("v6", "v7")
+#define LK_PRE_BA LK_STEP_AB_PRE("v4", "v5")
+#define LK_AB(INT) LK_STEP_AB("v4", "v5", "v6", "v7", INT)
+#define LK_BA(INT) LK_STEP_AB("v6", "v7", "v4", "v5", INT)
+
+// Adds to `sums` those of a strip of V (1 or 2) vectors over the n window rows: source rows from
+// `src`, the template's from `t`.
+template <int V>
+inline void add_strip_sums(const StripWeights& weights, const float* src, ptrdiff_t stride, TemplateRows t,
+                           ptrdiff_t t_stride, int n, StripSums* sums) {
+  static_assert(V == 1 || V == 2, "strips of one or two vectors");
+  const ptrdiff_t stride_bytes = stride * 4, t_stride_bytes = t_stride * 4;
+  const float* w = reinterpret_cast<const float*>(&weights);
+  int pairs = (n - 1) / 2;
+  float* o = reinterpret_cast<float*>(sums);
+  if constexpr (V == 2) {
+    asm volatile(LK_STRIP_ASM(LK_PRE_AB, LK_PRE_BA, LK_AB, LK_BA)
+                 : [src] "+r"(src), [tv] "+r"(t.values), [tgx] "+r"(t.gx), [tgy] "+r"(t.gy), [pairs] "+r"(pairs),
+                   [w] "+r"(w)
+                 : [sums] "r"(o), [stride] "r"(stride_bytes), [t_stride] "r"(t_stride_bytes)
+                 : "cc", "memory", "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11", "v12",
+                   "v13", "v14", "v15", "v16", "v17", "v18", "v19", "v20", "v21", "v22", "v23", "v24", "v25", "v26",
+                   "v27", "v28", "v29", "v30", "v31");
+  } else {
+    asm volatile(LK_STRIP_ASM(LK_PRE_A, LK_PRE_B, LK_A, LK_B)
+                 : [src] "+r"(src), [tv] "+r"(t.values), [tgx] "+r"(t.gx), [tgy] "+r"(t.gy), [pairs] "+r"(pairs),
+                   [w] "+r"(w)
+                 : [sums] "r"(o), [stride] "r"(stride_bytes), [t_stride] "r"(t_stride_bytes)
+                 : "cc", "memory", "v0", "v2", "v4", "v6", "v8", "v10", "v12", "v14", "v16", "v17", "v18", "v19",
+                   "v20", "v21", "v22", "v23", "v24", "v25", "v26", "v27", "v28", "v29", "v30");
+  }
 }
 
 }  // namespace
@@ -33,51 +138,35 @@ void f32_lk_iterate__neon_x4(const LkPlane& cur, const LkTemplate& t, float gues
                              const LkParams& params, LkResult* result) {
   assert(result != nullptr && t.half_window >= 1);
   assert(cur.pad >= lk_required_pad(t.half_window));
-  const int n = lk_window_side(t.half_window), row = lk_window_row(t.half_window), stride = cur.stride;
-  // Lanes of the last vector of a row that lie inside the window (its padded columns read up to
-  // three pixels past it: lk_required_pad counts them).
+  const int n = lk_window_side(t.half_window), vectors = lk_window_row(t.half_window) / 4;
+  const ptrdiff_t stride = cur.stride, t_stride = t.stride;
+  // Lanes of the last vector of a row that lie inside the window (its padded columns, and the
+  // two source rows past the window the pipeline reads, lie within lk_required_pad).
   const float lane_index[4] = {0, 1, 2, 3};
-  const uint32x4_t last_mask = vcltq_f32(vld1q_f32(lane_index), vdupq_n_f32(static_cast<float>(n - (row - 4))));
+  const uint32x4_t last_mask =
+      vcltq_f32(vld1q_f32(lane_index), vdupq_n_f32(static_cast<float>(n - 4 * (vectors - 1))));
+  const auto masked = [&](float32x4_t v) {
+    return vreinterpretq_f32_u32(vandq_u32(vreinterpretq_u32_f32(v), last_mask));
+  };
   const float32x4_t neg_mean = vdupq_n_f32(-t.mean);
+  const TemplateRows rows{t.values, t.gx, t.gy};
   lk_iterate(cur, t, guess_x, guess_y, params, [&](const LkBilinear& at) {
     const float* top_left = cur.data + at.top_left;
-    const float32x4_t w00 = vdupq_n_f32(at.w00), w01 = vdupq_n_f32(at.w01);
-    const float32x4_t w10 = vdupq_n_f32(at.w10), w11 = vdupq_n_f32(at.w11);
-    // J - mean at columns i..i+3 of rows r0, r1 = r0 + stride.
-    const auto sample = [&](const float* r0, const float* r1, int i) {
-      const float32x4_t upper = vfmaq_f32(vfmaq_f32(neg_mean, w00, vld1q_f32(r0 + i)), w01, vld1q_f32(r0 + i + 1));
-      const float32x4_t lower = vfmaq_f32(vmulq_f32(w10, vld1q_f32(r1 + i)), w11, vld1q_f32(r1 + i + 1));
-      return vaddq_f32(upper, lower);
-    };
-    const auto masked = [&](float32x4_t v) {
-      return vreinterpretq_f32_u32(vandq_u32(vreinterpretq_u32_f32(v), last_mask));
-    };
-    const float32x4_t zero = vdupq_n_f32(0);
-    Sums a{zero, zero, zero, zero, zero}, b = a;
-    for (int j = 0; j < n; ++j) {
-      const float* r0 = top_left + static_cast<ptrdiff_t>(j) * stride;
-      const float* r1 = r0 + stride;
-      const ptrdiff_t k = static_cast<ptrdiff_t>(j) * t.stride;
-      const float *vp = t.values + k, *gxp = t.gx + k, *gyp = t.gy + k;
-      int i = 0;
-      for (; i + 8 < row; i += 8) {
-        const float32x4_t va = sample(r0, r1, i), vb = sample(r0, r1, i + 4);
-        accumulate(a, va, vp + i, gxp + i, gyp + i);
-        accumulate(b, vb, vp + i + 4, gxp + i + 4, gyp + i + 4);
-      }
-      if (i + 8 == row) {  // the row ends in a pair
-        const float32x4_t va = sample(r0, r1, i), vb = masked(sample(r0, r1, i + 4));
-        accumulate(a, va, vp + i, gxp + i, gyp + i);
-        accumulate(b, vb, vp + i + 4, gxp + i + 4, gyp + i + 4);
-      } else {  // or in one vector
-        accumulate(a, masked(sample(r0, r1, i)), vp + i, gxp + i, gyp + i);
-      }
-    }
-    LkWindowSums s;
-    s.j = vaddvq_f32(vaddq_f32(a.j, b.j)), s.jj = vaddvq_f32(vaddq_f32(a.jj, b.jj));
-    s.ij = vaddvq_f32(vaddq_f32(a.ij, b.ij));
-    s.gxj = vaddvq_f32(vaddq_f32(a.gx, b.gx)), s.gyj = vaddvq_f32(vaddq_f32(a.gy, b.gy));
-    return s;
+    // The separable weights: ax = w01 + w11, ay = w10 + w11.
+    const float ax = at.w01 + at.w11, ay = at.w10 + at.w11;
+    const Horizontal inner{vdupq_n_f32(1 - ax), vdupq_n_f32(ax), neg_mean};
+    const Horizontal last{masked(inner.w0), masked(inner.w1), masked(neg_mean)};
+    const float32x4_t wy0 = vdupq_n_f32(1 - ay), wy1 = vdupq_n_f32(ay), zero = vdupq_n_f32(0);
+    const StripWeights inner2{inner, inner, wy0, wy1}, last2{inner, last, wy0, wy1}, last1{last, last, wy0, wy1};
+    StripSums p{zero, zero, zero, zero, zero, zero};
+    int c = 0;
+    for (; c + 2 <= vectors; c += 2)
+      add_strip_sums<2>(c + 2 == vectors ? last2 : inner2, top_left + 4 * c, stride, rows.at(4 * c), t_stride, n, &p);
+    if (c < vectors) add_strip_sums<1>(last1, top_left + 4 * c, stride, rows.at(4 * c), t_stride, n, &p);
+    LkWindowSums sums;
+    sums.j = vaddvq_f32(vaddq_f32(p.ja, p.jb)), sums.jj = vaddvq_f32(p.jj), sums.ij = vaddvq_f32(p.ij);
+    sums.gxj = vaddvq_f32(p.gx), sums.gyj = vaddvq_f32(p.gy);
+    return sums;
   }, result);
 }
 
