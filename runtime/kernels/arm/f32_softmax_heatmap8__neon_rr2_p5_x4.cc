@@ -29,8 +29,11 @@ constexpr int kBins = kCell * kCell;  // channel kBins is the "no keypoint" dust
 constexpr int kChannels = kBins + 1;
 constexpr int kLanes = 4;
 
-// exp(x) for x <= 0 (see the file comment).
-inline float32x4_t exp_rr2_p5(float32x4_t vx) {
+// exp(x) for x <= 0 (see the file comment) of N vectors, each step over all N before the next:
+// their dependency chains interleave on the in-order core. Lane by lane the same operations
+// whatever N.
+template <int N>
+inline void exp_rr2_p5(const float32x4_t (&vx)[N], float32x4_t (&vf)[N]) {
   const float32x4_t vlog2e = vdupq_n_f32(0x1.715476p+0f);
   // 1.5 * 2^23 puts round(x * log2e) in the low mantissa bits; the + 127 is the exponent bias.
   const float32x4_t vmagic_bias = vdupq_n_f32(0x1.8000FEp23f);
@@ -44,18 +47,21 @@ inline float32x4_t exp_rr2_p5(float32x4_t vx) {
   // Below this, 2^n is not a normal float: the result is flushed to 0.
   const float32x4_t vdenorm_cutoff = vdupq_n_f32(-0x1.5D589Ep6f);
 
-  float32x4_t vn = vfmaq_f32(vmagic_bias, vx, vlog2e);
-  const float32x4_t vs = vreinterpretq_f32_s32(vshlq_n_s32(vreinterpretq_s32_f32(vn), 23));
-  vn = vsubq_f32(vn, vmagic_bias);
-  float32x4_t vt = vfmaq_f32(vx, vn, vminus_ln2_hi);
-  vt = vfmaq_f32(vt, vn, vminus_ln2_lo);
-  float32x4_t vp = vfmaq_f32(vc4, vc5, vt);
-  vp = vfmaq_f32(vc3, vp, vt);
-  vp = vfmaq_f32(vc2, vp, vt);
-  vp = vfmaq_f32(vc1, vp, vt);
-  vt = vmulq_f32(vt, vs);
-  const float32x4_t vf = vfmaq_f32(vs, vp, vt);  // s * (1 + t * p(t))
-  return vreinterpretq_f32_u32(vbicq_u32(vreinterpretq_u32_f32(vf), vcltq_f32(vx, vdenorm_cutoff)));
+  float32x4_t vn[N], vs[N], vt[N], vp[N];
+  for (int j = 0; j < N; ++j) vn[j] = vfmaq_f32(vmagic_bias, vx[j], vlog2e);
+  for (int j = 0; j < N; ++j) vs[j] = vreinterpretq_f32_s32(vshlq_n_s32(vreinterpretq_s32_f32(vn[j]), 23));
+  for (int j = 0; j < N; ++j) vn[j] = vsubq_f32(vn[j], vmagic_bias);
+  for (int j = 0; j < N; ++j) vt[j] = vfmaq_f32(vx[j], vn[j], vminus_ln2_hi);
+  for (int j = 0; j < N; ++j) vt[j] = vfmaq_f32(vt[j], vn[j], vminus_ln2_lo);
+  for (int j = 0; j < N; ++j) vp[j] = vfmaq_f32(vc4, vc5, vt[j]);
+  for (int j = 0; j < N; ++j) vp[j] = vfmaq_f32(vc3, vp[j], vt[j]);
+  for (int j = 0; j < N; ++j) vp[j] = vfmaq_f32(vc2, vp[j], vt[j]);
+  for (int j = 0; j < N; ++j) vp[j] = vfmaq_f32(vc1, vp[j], vt[j]);
+  for (int j = 0; j < N; ++j) vt[j] = vmulq_f32(vt[j], vs[j]);
+  for (int j = 0; j < N; ++j) {
+    const float32x4_t vexp = vfmaq_f32(vs[j], vp[j], vt[j]);  // s * (1 + t * p(t))
+    vf[j] = vreinterpretq_f32_u32(vbicq_u32(vreinterpretq_u32_f32(vexp), vcltq_f32(vx[j], vdenorm_cutoff)));
+  }
 }
 
 // 4 cells: channel k of lane c at cells[k * plane + c]; their 8x8 probability blocks go to heat
@@ -66,12 +72,24 @@ void cells_x4(const float* cells, size_t plane, float* heat, size_t heat_w, int 
 
   alignas(16) float e[kBins][kLanes];
   float32x4_t vsum = vdupq_n_f32(0.0f);
-  for (int k = 0; k < kBins; ++k) {
-    const float32x4_t ve = exp_rr2_p5(vsubq_f32(vld1q_f32(cells + k * plane), vmax));
-    vst1q_f32(e[k], ve);
-    vsum = vaddq_f32(vsum, ve);
+  // Four channels a step (exp_rr2_p5 interleaves them); the sum adds them in channel order.
+  constexpr int kStep = 4;
+  static_assert(kBins % kStep == 0, "channels in whole steps");
+  for (int k = 0; k < kBins; k += kStep) {
+    float32x4_t vx[kStep], ve[kStep];
+    for (int j = 0; j < kStep; ++j) vx[j] = vsubq_f32(vld1q_f32(cells + (k + j) * plane), vmax);
+    exp_rr2_p5(vx, ve);
+    for (int j = 0; j < kStep; ++j) {
+      vst1q_f32(e[k + j], ve[j]);
+      vsum = vaddq_f32(vsum, ve[j]);
+    }
   }
-  vsum = vaddq_f32(vsum, exp_rr2_p5(vsubq_f32(vld1q_f32(cells + kBins * plane), vmax)));
+  {
+    const float32x4_t vx[1] = {vsubq_f32(vld1q_f32(cells + kBins * plane), vmax)};
+    float32x4_t ve[1];
+    exp_rr2_p5(vx, ve);
+    vsum = vaddq_f32(vsum, ve[0]);
+  }
   const float32x4_t vscale = vdivq_f32(vdupq_n_f32(1.0f), vsum);
 
   for (int r = 0; r < kCell; ++r) {
