@@ -87,11 +87,15 @@ const KernelConfig kKernelConfigs[] = {
     {OpKind::kResizeBilinearScaled, Isa::kGeneric, "f32_resize_bilinear_scaled__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kU8ToF32, Isa::kGeneric, "u8_to_f32__generic", WeightLayout::kOihw, 0, 1, SplitRule::kRows, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kInstanceNorm, Isa::kNeon, "f32_instance_norm__neon_x16", WeightLayout::kOihw, 0, 8, SplitRule::kPlaneBlocksOrChannels, 1, kNeonHeader, nullptr, nullptr},
     {OpKind::kInstanceNorm, Isa::kGeneric, "f32_instance_norm__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneBlocksOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kAvgPool4, Isa::kGeneric, "f32_avgpool4x4s4__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kAdd, Isa::kNeon, "f32_add__neon_x16", WeightLayout::kOihw, 0, 16, SplitRule::kElements, kElementGrain, kNeonHeader, nullptr, nullptr},
     {OpKind::kAdd, Isa::kGeneric, "f32_add__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
     {OpKind::kSigmoid, Isa::kGeneric, "f32_sigmoid__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
+    {OpKind::kSpaceToDepth8, Isa::kNeon, "f32_space_to_depth8__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kCellRows, 1, kNeonHeader, nullptr, nullptr},
     {OpKind::kSpaceToDepth8, Isa::kGeneric, "f32_space_to_depth8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
+    {OpKind::kL2NormChannels, Isa::kNeon, "f32_l2norm_channels__neon_x16", WeightLayout::kOihw, 0, 16, SplitRule::kPixels, kPixelGrain, kNeonHeader, nullptr, nullptr},
     {OpKind::kL2NormChannels, Isa::kGeneric, "f32_l2norm_channels__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPixels, kPixelGrain, kGenericHeader, nullptr, nullptr},
 };
 const size_t kKernelConfigCount = std::size(kKernelConfigs);

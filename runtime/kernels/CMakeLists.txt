@@ -28,15 +28,21 @@ target_include_directories(xfeat_kernels PRIVATE ${PROJECT_SOURCE_DIR})
 # aarch64 targets; the generated graph calls them when XFEAT_ISA is neon (cmake/GeneratedModel.cmake).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   set(_xfeat_neon_kernels
+    arm/f32_add__neon_x16.cc
     arm/f32_conv1x1__neon_8x12.cc
     arm/f32_conv3x3s1p1__neon_8x12.cc
     arm/f32_conv3x3s2p1__neon_8x12.cc
+    arm/f32_l2norm_channels__neon_x16.cc
     arm/f32_linear__neon_8x8.cc
     arm/f32_resize_bilinear__neon_x4.cc
     arm/f32_resize_bilinear_scaled__neon_x4.cc
-    arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc)
+    arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc
+    arm/f32_space_to_depth8__neon_x4.cc)
   set(_xfeat_neon_scheduled_kernels
     arm/f32_conv3x3s1p1_wino4x4__neon_8x12.cc
+    arm/f32_instance_norm__neon_x16.cc
+    arm/f32_instance_norm_apply__neon_x16.cc
+    arm/f32_instance_norm_partials__neon_x16.cc
     arm/f32_lk_iterate__neon_x4.cc
     arm/f32_lk_template__neon_x4.cc)
   target_sources(xfeat_kernels PRIVATE ${_xfeat_neon_kernels} ${_xfeat_neon_scheduled_kernels})
@@ -46,11 +52,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   # dispatch costs more than the copy (3x the packing instructions).
   set_source_files_properties(${_xfeat_neon_kernels} PROPERTIES
     COMPILE_OPTIONS "-fno-schedule-insns;-fno-tree-loop-distribute-patterns")
-  # The Winograd and Lucas–Kanade kernels keep GCC's pre-allocation scheduler: their loops are
-  # chains of dependent FP operations, which the in-order A53 runs at a third of its issue rate
-  # unless independent ones are interleaved (-fno-schedule-insns: 85 estimated cycles per
-  # 29-instruction Winograd row transform, resource bound 14.5; 150 per 43-instruction step of
-  # the Lucas–Kanade window sums, resource bound 21.5).
+  # The Winograd, instance norm and Lucas–Kanade kernels keep GCC's pre-allocation scheduler: their
+  # loops are chains of dependent FP operations, which the in-order A53 runs at a third of its
+  # issue rate unless independent ones are interleaved (-fno-schedule-insns: 85 estimated cycles
+  # per 29-instruction Winograd row transform, resource bound 14.5; 150 per 43-instruction step of
+  # the Lucas–Kanade window sums, resource bound 21.5; 92 per 16 pixels of the instance norm's
+  # squares, 37 scheduled).
   set_source_files_properties(${_xfeat_neon_scheduled_kernels} PROPERTIES
     COMPILE_OPTIONS -fno-tree-loop-distribute-patterns)
   # The resize is bit-exact with the generic kernel by issuing exactly the fused multiply-adds GCC

@@ -82,12 +82,16 @@ TEST(KernelSelection, NeonVariantsOrTheGenericFallback) {
   EXPECT_STREQ(select_kernel(OpKind::kResizeBilinear, Isa::kNeon).function, "f32_resize_bilinear__neon_x4");
   EXPECT_STREQ(select_kernel(OpKind::kResizeBilinearScaled, Isa::kNeon).function, "f32_resize_bilinear_scaled__neon_x4");
   EXPECT_STREQ(select_kernel(OpKind::kLinear, Isa::kNeon).function, "f32_linear__neon_8x8");
+  EXPECT_STREQ(select_kernel(OpKind::kInstanceNorm, Isa::kNeon).function, "f32_instance_norm__neon_x16");
+  EXPECT_STREQ(select_kernel(OpKind::kAdd, Isa::kNeon).function, "f32_add__neon_x16");
+  EXPECT_STREQ(select_kernel(OpKind::kSpaceToDepth8, Isa::kNeon).function, "f32_space_to_depth8__neon_x4");
+  EXPECT_STREQ(select_kernel(OpKind::kL2NormChannels, Isa::kNeon).function, "f32_l2norm_channels__neon_x16");
   for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1, OpKind::kLinear})
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
-  for (OpKind kind : {OpKind::kResizeBilinear, OpKind::kResizeBilinearScaled})
+  for (OpKind kind : {OpKind::kResizeBilinear, OpKind::kResizeBilinearScaled, OpKind::kInstanceNorm, OpKind::kAdd,
+                      OpKind::kSpaceToDepth8, OpKind::kL2NormChannels})
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOihw) << op_name(kind);
-  for (OpKind kind : {OpKind::kU8ToF32, OpKind::kInstanceNorm, OpKind::kAvgPool4, OpKind::kAdd, OpKind::kSigmoid,
-                      OpKind::kSpaceToDepth8, OpKind::kL2NormChannels}) {
+  for (OpKind kind : {OpKind::kU8ToF32, OpKind::kAvgPool4, OpKind::kSigmoid}) {
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).function, generic_name(kind)) << op_name(kind);
     EXPECT_EQ(select_kernel(kind, Isa::kNeon).layout, WeightLayout::kOihw) << op_name(kind);
   }
@@ -231,9 +235,12 @@ TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {
   EXPECT_NE(neon.find("#include \"runtime/kernels/arm/kernels_neon.h\""), std::string::npos);
   for (const char* call : {"kernels::f32_conv3x3s1p1__neon_8x12(", "kernels::f32_conv3x3s2p1__neon_8x12(",
                            "kernels::f32_conv1x1__neon_8x12(", "kernels::f32_softmax_heatmap8__neon_rr2_p5_x4(",
-                           "kernels::f32_resize_bilinear__neon_x4(", "kernels::f32_instance_norm_partials__generic("})
+                           "kernels::f32_resize_bilinear__neon_x4(", "kernels::f32_instance_norm_partials__neon_x16(",
+                           "kernels::f32_instance_norm_apply__neon_x16(", "kernels::f32_add__neon_x16(",
+                           "kernels::f32_space_to_depth8__neon_x4(", "kernels::f32_l2norm_channels__neon_x16("})
     EXPECT_NE(neon.find(call), std::string::npos) << call;
-  EXPECT_EQ(neon.find("kernels::f32_conv3x3s1p1__generic("), std::string::npos);
+  for (const char* call : {"kernels::f32_conv3x3s1p1__generic(", "kernels::f32_instance_norm_partials__generic("})
+    EXPECT_EQ(neon.find(call), std::string::npos) << call;
   EXPECT_NE(neon.find("kWeightsSource, \"neon\""), std::string::npos) << "the graph records its ISA";
   const std::string avx512 = emit_graph_cc(planned_graph(Isa::kAvx512), pack_backbone(model, Isa::kAvx512), "test");
   EXPECT_NE(avx512.find("#include \"runtime/kernels/x86/kernels_avx512.h\""), std::string::npos);

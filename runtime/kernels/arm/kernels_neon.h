@@ -33,6 +33,17 @@
 //     their terms' magnitudes), and where the generic pair converges, the NEON pair ends with the
 //     same status, positions within 1e-3 level pixels and correlation within 1e-4 (a typical
 //     difference is 1e-5 px: the sums' rounding moves a Gauss-Newton step far less than epsilon).
+//   instance_norm (f32_instance_norm__neon_x16 and its passes): the block sums are double sums of
+//     the same terms (fused x^2 in both) in another order (eight float64x2 accumulators), so each
+//     partial is within kInstanceNormBlock * DBL_EPSILON (2.3e-13) times the sum of its terms'
+//     magnitudes of the generic one (tested: 1e-12); the apply pass is bit-exact. An output then
+//     differs from the generic one by at most 1 ulp (tested), and only where the double result
+//     lies within ~1e-12 relative of a float rounding boundary (0 differences measured on random
+//     planes up to the 480x352 frame's).
+//   add, space_to_depth8: none, bit-exact (the same single rounding; a copy).
+//   l2norm_channels: none, bit-exact: the generic kernel's sums of squares are contracted to fused
+//     multiply-adds by GCC (-ffp-contract=fast), in channel order; the NEON kernel issues exactly
+//     those (vfmaq_f32, std::fma in its tail), then the same square root and division.
 //   The matcher's f32_similarity_tile__neon_4x16 (runtime/match/arm/): the convolution bound
 //     with K = 64 and no bias.
 #pragma once
@@ -84,6 +95,27 @@ void f32_softmax_heatmap8__neon_rr2_p5_x4(int h, int w, const float* logits, flo
 void f32_resize_bilinear__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float* out);
 void f32_resize_bilinear_scaled__neon_x4(int c, int in_h, int in_w, const float* in, int out_h, int out_w,
                                          float ratio_y, float ratio_x, float* out);
+
+// Instance normalisation (see f32_instance_norm__generic and its passes in kernels.h), 16 pixels
+// per iteration: the block sums in eight float64x2 accumulators, the normalisation in double.
+// f32_instance_norm__neon_x16 runs the two passes below as the graph's split does, so both give
+// the same bits at any thread count.
+void f32_instance_norm__neon_x16(int c, int pixels, const float* in, float* out, float eps);
+void f32_instance_norm_partials__neon_x16(int pixels, const float* in, const double* mean, int block_begin,
+                                         int block_end, double* partials);
+void f32_instance_norm_apply__neon_x16(const float* in, double mean, double inv_std, float* out, int pixel_begin,
+                                      int pixel_end);
+
+// out = a + b (see f32_add__generic), 16 elements per iteration; out may alias a or b.
+void f32_add__neon_x16(size_t n, const float* a, const float* b, float* out);
+
+// Space-to-depth by 8x8 cells (see f32_space_to_depth8__generic), 4 cells per iteration; cell rows
+// [row_begin, row_end).
+void f32_space_to_depth8__neon_x4(int h, int w, const float* in, float* out, int row_begin, int row_end);
+
+// Per-pixel L2 normalisation across channels (see f32_l2norm_channels__generic), 16 pixels per
+// iteration; pixels [pixel_begin, pixel_end). out may alias in.
+void f32_l2norm_channels__neon_x16(int c, int pixels, const float* in, float* out, int pixel_begin, int pixel_end);
 
 // Lucas–Kanade on one point and level, as f32_lk_template__generic and f32_lk_iterate__generic:
 // the window four pixels at a time.
