@@ -34,10 +34,10 @@ struct TemplateRows {
   TemplateRows at(ptrdiff_t offset) const { return {values + offset, gx + offset, gy + offset}; }
 };
 
-// A strip's weights, in the order add_strip_sums loads them: w0, w1 and bias of its vectors a and
-// b, and the vertical weights.
-struct StripWeights {
-  Horizontal a, b;
+// The window's weights, stored once per window: the inner vectors' and the last one's horizontal
+// weights, and the vertical ones.
+struct WindowWeights {
+  Horizontal inner, last;
   float32x4_t wy0, wy1;
 };
 
@@ -87,8 +87,9 @@ struct StripSums {
 // The pipeline over a strip's n (odd) window rows: steps -2..0 fill it (c_0, c_1 and v_0), step 1
 // sums v_0, then pairs of steps; the last reads source row n + 2, within lk_required_pad.
 #define LK_STRIP_ASM(PRE_A, PRE_B, STEP_A, STEP_B)                                                               \
-  "ld1 {v16.4s, v17.4s, v18.4s, v19.4s}, [%[w]], #64\n\t"                                                      \
-  "ld1 {v20.4s, v21.4s, v22.4s, v23.4s}, [%[w]]\n\t"                                                           \
+  "ld1 {v16.4s, v17.4s, v18.4s}, [%[wa]]\n\t"                                                                 \
+  "ld1 {v19.4s, v20.4s, v21.4s}, [%[wb]]\n\t"                                                                 \
+  "ld1 {v22.4s, v23.4s}, [%[wy]]\n\t"                                                                         \
   "ld1 {v24.4s, v25.4s, v26.4s, v27.4s}, [%[sums]]\n\t"                                                     \
   "ldp q28, q29, [%[sums], #64]\n\t" PRE_A PRE_B PRE_A STEP_B("") "1:\n\t"                                      \
   STEP_A("subs %w[pairs], %w[pairs], #1\n\t")                                                                  \
@@ -105,28 +106,29 @@ struct StripSums {
 #define LK_BA(INT) LK_STEP_AB("v6", "v7", "v4", "v5", INT)
 
 // Adds to `sums` those of a strip of V (1 or 2) vectors over the n window rows: source rows from
-// `src`, the template's from `t`.
+// `src`, the template's from `t`, vector a weighed by `a`, b by `b`.
 template <int V>
-inline void add_strip_sums(const StripWeights& weights, const float* src, ptrdiff_t stride, TemplateRows t,
-                           ptrdiff_t t_stride, int n, StripSums* sums) {
+inline void add_strip_sums(const Horizontal& a, const Horizontal& b, const WindowWeights& w, const float* src,
+                           ptrdiff_t stride, TemplateRows t, ptrdiff_t t_stride, int n, StripSums* sums) {
   static_assert(V == 1 || V == 2, "strips of one or two vectors");
   const ptrdiff_t stride_bytes = stride * 4, t_stride_bytes = t_stride * 4;
-  const float* w = reinterpret_cast<const float*>(&weights);
+  const float *wa = reinterpret_cast<const float*>(&a), *wb = reinterpret_cast<const float*>(&b);
+  const float* wy = reinterpret_cast<const float*>(&w.wy0);
   int pairs = (n - 1) / 2;
   float* o = reinterpret_cast<float*>(sums);
   if constexpr (V == 2) {
     asm volatile(LK_STRIP_ASM(LK_PRE_AB, LK_PRE_BA, LK_AB, LK_BA)
-                 : [src] "+r"(src), [tv] "+r"(t.values), [tgx] "+r"(t.gx), [tgy] "+r"(t.gy), [pairs] "+r"(pairs),
-                   [w] "+r"(w)
-                 : [sums] "r"(o), [stride] "r"(stride_bytes), [t_stride] "r"(t_stride_bytes)
+                 : [src] "+r"(src), [tv] "+r"(t.values), [tgx] "+r"(t.gx), [tgy] "+r"(t.gy), [pairs] "+r"(pairs)
+                 : [wa] "r"(wa), [wb] "r"(wb), [wy] "r"(wy), [sums] "r"(o), [stride] "r"(stride_bytes),
+                   [t_stride] "r"(t_stride_bytes)
                  : "cc", "memory", "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11", "v12",
                    "v13", "v14", "v15", "v16", "v17", "v18", "v19", "v20", "v21", "v22", "v23", "v24", "v25", "v26",
                    "v27", "v28", "v29", "v30", "v31");
   } else {
     asm volatile(LK_STRIP_ASM(LK_PRE_A, LK_PRE_B, LK_A, LK_B)
-                 : [src] "+r"(src), [tv] "+r"(t.values), [tgx] "+r"(t.gx), [tgy] "+r"(t.gy), [pairs] "+r"(pairs),
-                   [w] "+r"(w)
-                 : [sums] "r"(o), [stride] "r"(stride_bytes), [t_stride] "r"(t_stride_bytes)
+                 : [src] "+r"(src), [tv] "+r"(t.values), [tgx] "+r"(t.gx), [tgy] "+r"(t.gy), [pairs] "+r"(pairs)
+                 : [wa] "r"(wa), [wb] "r"(wb), [wy] "r"(wy), [sums] "r"(o), [stride] "r"(stride_bytes),
+                   [t_stride] "r"(t_stride_bytes)
                  : "cc", "memory", "v0", "v2", "v4", "v6", "v8", "v10", "v12", "v14", "v16", "v17", "v18", "v19",
                    "v20", "v21", "v22", "v23", "v24", "v25", "v26", "v27", "v28", "v29", "v30");
   }
@@ -155,14 +157,15 @@ void f32_lk_iterate__neon_x4(const LkPlane& cur, const LkTemplate& t, float gues
     // The separable weights: ax = w01 + w11, ay = w10 + w11.
     const float ax = at.w01 + at.w11, ay = at.w10 + at.w11;
     const Horizontal inner{vdupq_n_f32(1 - ax), vdupq_n_f32(ax), neg_mean};
-    const Horizontal last{masked(inner.w0), masked(inner.w1), masked(neg_mean)};
-    const float32x4_t wy0 = vdupq_n_f32(1 - ay), wy1 = vdupq_n_f32(ay), zero = vdupq_n_f32(0);
-    const StripWeights inner2{inner, inner, wy0, wy1}, last2{inner, last, wy0, wy1}, last1{last, last, wy0, wy1};
+    const WindowWeights w{inner, {masked(inner.w0), masked(inner.w1), masked(neg_mean)}, vdupq_n_f32(1 - ay),
+                          vdupq_n_f32(ay)};
+    const float32x4_t zero = vdupq_n_f32(0);
     StripSums p{zero, zero, zero, zero, zero, zero};
     int c = 0;
     for (; c + 2 <= vectors; c += 2)
-      add_strip_sums<2>(c + 2 == vectors ? last2 : inner2, top_left + 4 * c, stride, rows.at(4 * c), t_stride, n, &p);
-    if (c < vectors) add_strip_sums<1>(last1, top_left + 4 * c, stride, rows.at(4 * c), t_stride, n, &p);
+      add_strip_sums<2>(w.inner, c + 2 == vectors ? w.last : w.inner, w, top_left + 4 * c, stride, rows.at(4 * c),
+                        t_stride, n, &p);
+    if (c < vectors) add_strip_sums<1>(w.last, w.last, w, top_left + 4 * c, stride, rows.at(4 * c), t_stride, n, &p);
     LkWindowSums sums;
     sums.j = vaddvq_f32(vaddq_f32(p.ja, p.jb)), sums.jj = vaddvq_f32(p.jj), sums.ij = vaddvq_f32(p.ij);
     sums.gxj = vaddvq_f32(p.gx), sums.gyj = vaddvq_f32(p.gy);

@@ -5,7 +5,7 @@
 // and window row j the vertical blend (1 - ay) h_j + ay h_j+1, so a source row is loaded and
 // blended once for the two window rows it belongs to. One column of vectors at a time (a strip),
 // its rows in inline assembly: a software pipeline whose steps issue loads, then FADD/FMUL, then
-// FMLAs, for the in-order A53's estimate (add_strip_sums). Differs from the generic kernel's
+// FMLAs, for the in-order A53's estimate (add_window_sums). Differs from the generic kernel's
 // samples and double sums by rounding: tested against it (tests/kernels/neon_lk_test.cc).
 #include <arm_neon.h>
 
@@ -32,9 +32,9 @@ struct Sums {
   float32x4_t a11, a12, a22, gx, gy, v, vv, gxv, gyv;
 };
 
-// A strip's weights, in the order add_strip_sums loads them: horizontal w0 = 1 - ax, w1 = ax (zero in
-// the lanes past the window), vertical wy0 = 1 - ay, wy1 = ay, and the shift the sums take the
-// values relative to.
+// A strip's weights, in the order add_window_sums loads them: horizontal w0 = 1 - ax, w1 = ax
+// (zero in the lanes past the window), vertical wy0 = 1 - ay, wy1 = ay, and the shift the sums
+// take the values relative to.
 struct StripWeights {
   float32x4_t w0, w1, wy0, wy1, shift;
 };
@@ -78,36 +78,50 @@ struct StripWeights {
   LK_STEP("v1", "v0", "v3", "v6", "v5", "v8", "v11", "v10", "v13", LK_SUMS_STORE("q2", "q7", "q12"),         \
           LK_SUMS_FADD("v2", "v7", "v12"), LK_SUMS_FMLA("v2", "v7", "v12"), INT)
 
-// Resamples a strip of one vector (four columns) of the window's n (odd) rows of the three planes
-// (pv, px, py: their top-left pixel) into `out` (three arrays, rows `row` floats apart, n rows
-// between arrays) and adds its sums to `sums`. Steps -2..0 fill the pipeline (h_0, h_1, v_0), step
-// 1 sums v_0, then pairs of steps; the last reads source row n + 2, within lk_required_pad. GCC's
+// Resamples the window's columns of vectors (strips, `row` / 4 of them) of the n (odd) rows of the
+// three planes (pv, px, py: their top-left pixel) into `out` (three arrays, rows `row` floats
+// apart, n rows between arrays) and adds their sums to `sums`; the last strip is weighed by
+// `last`, the others by `inner`. A strip's steps -2..0 fill its pipeline (h_0, h_1, v_0), step 1
+// sums v_0, then pairs of steps; the last reads source row n + 2, within lk_required_pad. GCC's
 // scheduling of the same steps in intrinsics interleaves loads and FMLAs, and costs 2.7x the
 // estimated cycles.
-inline void add_strip_sums(const StripWeights& w, const float* pv, const float* px, const float* py, ptrdiff_t stride,
-                           int n, int row, float* out, Sums* sums) {
+inline void add_window_sums(const StripWeights& inner, const StripWeights& last, const float* pv, const float* px,
+                            const float* py, ptrdiff_t stride, int n, int row, float* out, Sums* sums) {
   const ptrdiff_t stride_bytes = stride * 4, row_bytes = row * 4, plane = static_cast<ptrdiff_t>(n) * row_bytes;
   const ptrdiff_t plane2 = 2 * plane;
-  int pairs = (n - 1) / 2;
-  const float* weights = reinterpret_cast<const float*>(&w);
+  const int pairs = (n - 1) / 2;
+  int strips = row / 4, left;
+  const float *wi = reinterpret_cast<const float*>(&inner), *wl = reinterpret_cast<const float*>(&last), *w;
+  const float *v, *x, *y;
+  float* o;
   float* s = reinterpret_cast<float*>(sums);
   asm volatile(
-      "ld1 {v25.4s, v26.4s, v27.4s, v28.4s}, [%[w]], #64\n\t"
-      "ldr q29, [%[w]]\n\t"
       "ld1 {v16.4s, v17.4s, v18.4s, v19.4s}, [%[s]]\n\t"
       "add %[w], %[s], #64\n\t"
       "ld1 {v20.4s, v21.4s, v22.4s, v23.4s}, [%[w]], #64\n\t"
       "ldr q24, [%[w]]\n\t"
+      "2:\n\t"
+      "cmp %w[strips], #1\n\t"
+      "csel %[w], %[wl], %[wi], eq\n\t"
+      "ld1 {v25.4s, v26.4s, v27.4s, v28.4s}, [%[w]], #64\n\t"
+      "ldr q29, [%[w]]\n\t"
+      "mov %[pv], %[pvb]\n\tmov %[px], %[pxb]\n\tmov %[py], %[pyb]\n\tmov %[out], %[outb]\n\t"
+      "add %[pvb], %[pvb], #16\n\tadd %[pxb], %[pxb], #16\n\tadd %[pyb], %[pyb], #16\n\t"
+      "add %[outb], %[outb], #16\n\tmov %w[left], %w[pairs]\n\t"
       LK_PRE_A LK_PRE_B LK_PRE_A LK_B("")
       "1:\n\t"
-      LK_A("subs %w[pairs], %w[pairs], #1\n\t") LK_B("")
+      LK_A("subs %w[left], %w[left], #1\n\t") LK_B("")
       "b.ne 1b\n\t"
+      "subs %w[strips], %w[strips], #1\n\t"
+      "b.ne 2b\n\t"
       "st1 {v16.4s, v17.4s, v18.4s, v19.4s}, [%[s]]\n\t"
       "add %[w], %[s], #64\n\t"
       "st1 {v20.4s, v21.4s, v22.4s, v23.4s}, [%[w]], #64\n\t"
       "str q24, [%[w]]\n\t"
-      : [pv] "+r"(pv), [px] "+r"(px), [py] "+r"(py), [out] "+r"(out), [pairs] "+r"(pairs), [w] "+r"(weights)
-      : [s] "r"(s), [stride] "r"(stride_bytes), [row] "r"(row_bytes), [plane] "r"(plane), [plane2] "r"(plane2)
+      : [pv] "=&r"(v), [px] "=&r"(x), [py] "=&r"(y), [out] "=&r"(o), [left] "=&r"(left), [w] "=&r"(w),
+        [pvb] "+r"(pv), [pxb] "+r"(px), [pyb] "+r"(py), [outb] "+r"(out), [strips] "+r"(strips)
+      : [s] "r"(s), [pairs] "r"(pairs), [wi] "r"(wi), [wl] "r"(wl), [stride] "r"(stride_bytes), [row] "r"(row_bytes),
+        [plane] "r"(plane), [plane2] "r"(plane2)
       : "cc", "memory", "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11", "v12", "v13",
         "v14", "v15", "v16", "v17", "v18", "v19", "v20", "v21", "v22", "v23", "v24", "v25", "v26", "v27", "v28",
         "v29", "v30", "v31");
@@ -154,9 +168,8 @@ void f32_lk_template__neon_x4(const LkPlane& prev, float x, float y, int half_wi
     // generic kernel's) and out of every sum.
     const StripWeights w_last{and_mask(inner.w0, last), and_mask(inner.w1, last), inner.wy0, inner.wy1,
                               and_mask(vshift, last)};
-    const float *pv = prev.data + b.top_left, *px = prev.gx + b.top_left, *py = prev.gy + b.top_left;
-    for (int i = 0; i < row; i += 4)
-      add_strip_sums(i + 4 == row ? w_last : inner, pv + i, px + i, py + i, prev.stride, n, row, scratch + i, &sums);
+    add_window_sums(inner, w_last, prev.data + b.top_left, prev.gx + b.top_left, prev.gy + b.top_left, prev.stride, n,
+                    row, scratch, &sums);
   }
   LkTemplateSums s;
   s.a11 = sum_lanes(sums.a11), s.a12 = sum_lanes(sums.a12), s.a22 = sum_lanes(sums.a22);

@@ -26,8 +26,9 @@
 //     kernel issues exactly those vfmaq/vmulq (its file is built with -ffp-contract=off) on the
 //     same taps (resize_bilinear_taps.h). Should a compiler contract the generic kernel otherwise,
 //     the two would differ by up to 4 * FLT_EPSILON * sum over the 4 taps of |l_y * l_x * x|.
-//   lk_template, lk_iterate (f32_lk_template__neon_x4, f32_lk_iterate__neon_x4): the window sums
-//     in other orders (lanes, two running sets), so each sum differs by rounding;
+//   lk_template, lk_iterate (f32_lk_template__neon_x4, f32_lk_iterate__neon_x4): the bilinear
+//     sampling separable (a horizontal, then a vertical blend) and the window sums in other orders
+//     (lanes, strips of columns), so each sample and sum differs by rounding;
 //     tests/kernels/neon_lk_test.cc runs both pairs from the same points and guesses on a smooth
 //     texture: templates agree within 1e-5 relative (sums of both signs relative to the sum of
 //     their terms' magnitudes), and where the generic pair converges, the NEON pair ends with the
