@@ -51,7 +51,8 @@ void f32_instance_norm_apply__generic(const float* in, double mean, double inv_s
   for (int p = pixel_begin; p < pixel_end; ++p) out[p] = static_cast<float>((in[p] - mean) * inv_std);
 }
 
-void f32_instance_norm__generic(int c, int pixels, const float* in, float* out, float eps) {
+void instance_norm_planes(int c, int pixels, const float* in, float* out, float eps, InstanceNormPartialsFn partials,
+                          InstanceNormApplyFn apply) {
   assert(c > 0 && pixels > 0);
   assert(in != nullptr && out != nullptr);
   assert(eps >= 0.0f);
@@ -61,7 +62,7 @@ void f32_instance_norm__generic(int c, int pixels, const float* in, float* out, 
     double sum = 0.0;
     for (int b = 0; b < blocks; ++b) {
       double partial;
-      f32_instance_norm_partials__generic(pixels, src, mean, b, b + 1, &partial);
+      partials(pixels, src, mean, b, b + 1, &partial);
       sum += partial;
     }
     return sum;
@@ -72,8 +73,12 @@ void f32_instance_norm__generic(int c, int pixels, const float* in, float* out, 
     const double mean = total(src, nullptr) / pixels;
     const double inv_std = instance_norm_inv_std(total(src, &mean), pixels, eps);
     // Written last, so out may alias in.
-    f32_instance_norm_apply__generic(src, mean, inv_std, dst, 0, pixels);
+    apply(src, mean, inv_std, dst, 0, pixels);
   }
+}
+
+void f32_instance_norm__generic(int c, int pixels, const float* in, float* out, float eps) {
+  instance_norm_planes(c, pixels, in, out, eps, f32_instance_norm_partials__generic, f32_instance_norm_apply__generic);
 }
 
 }  // namespace xfeat::kernels

@@ -88,6 +88,14 @@ double instance_norm_inv_std(double squares, int pixels, float eps);
 // out may alias in.
 void f32_instance_norm_apply__generic(const float* in, double mean, double inv_std, float* out, int pixel_begin,
                                       int pixel_end);
+// Steps 1-5 on each of c whole planes with one variant's passes: what every f32_instance_norm
+// variant's one-call kernel is, so that it agrees with the graph's split bit for bit.
+using InstanceNormPartialsFn = void (*)(int pixels, const float* in, const double* mean, int block_begin,
+                                        int block_end, double* partials);
+using InstanceNormApplyFn = void (*)(const float* in, double mean, double inv_std, float* out, int pixel_begin,
+                                     int pixel_end);
+void instance_norm_planes(int c, int pixels, const float* in, float* out, float eps, InstanceNormPartialsFn partials,
+                          InstanceNormApplyFn apply);
 
 // out = a + b, n elements; out may alias a or b.
 void f32_add__generic(size_t n, const float* a, const float* b, float* out);
