@@ -92,10 +92,7 @@ Status MnnMatcher::match(const float* d0, int n0, const float* d1, int n1, Match
       match_rows(p, begin, end);
     }
   };
-  if (pool_ != nullptr && parts_ > 1)
-    pool_->parallel_for(parts_, 1, part_rows);
-  else
-    part_rows(0, parts_);
+  parallel_for_or_inline(pool_, parts_, 1, part_rows);
 
   // Part 0 takes each column's best from the later parts (higher rows) only when strictly greater.
   float* col_best = col_best_.data();

@@ -67,12 +67,6 @@ std::unique_ptr<T[]> allocate(int n) {
 
 }  // namespace
 
-template <class F>
-void SparseKeypointSelector::for_ranges(int n, int grain, F&& fn) {
-  if (pool_) pool_->parallel_for(n, grain, fn);
-  else if (n > 0) fn(0, n);
-}
-
 SparseKeypointSelector::SparseKeypointSelector(int net_w, int net_h, int capacity, ThreadPool* pool)
     : net_w_(net_w), net_h_(net_h), capacity_(std::max(capacity, 0)), pool_(pool) {
   assert(net_w >= kCellSize && net_h >= kCellSize && net_w % kCellSize == 0 &&
@@ -122,7 +116,7 @@ int SparseKeypointSelector::select(const SparseMaps& maps, float threshold, int 
   // 1-2. Each band of one cell row scans its 8 rows into its own share of the scratch
   // (kMaxCandidatesPerCell per cell of the row) and scores its candidates.
   const int band_capacity = cells_w * kMaxCandidatesPerCell;
-  for_ranges(cells_h, 1, [&](int begin, int end) {
+  parallel_for_or_inline(pool_, cells_h, 1, [&](int begin, int end) {
     for (int band = begin; band < end; ++band) {
       int* pixels = candidate_pixel_.get() + static_cast<size_t>(band) * band_capacity;
       float* score = candidate_score_.get() + static_cast<size_t>(band) * band_capacity;
@@ -161,10 +155,10 @@ int SparseKeypointSelector::select(const SparseMaps& maps, float threshold, int 
   if (count == 0) return 0;
   // 4. The descriptor map interleaved, then each keypoint's descriptor, on the pool.
   const int cells = cells_w * cells_h;
-  for_ranges(cells, kCellGrain, [&](int begin, int end) {
+  parallel_for_or_inline(pool_, cells, kCellGrain, [&](int begin, int end) {
     interleave_channels(maps.descriptor_map, kDescriptorDim, cells, begin, end, descriptor_hwc_.get());
   });
-  for_ranges(count, kKeypointGrain, [&](int begin, int end) {
+  parallel_for_or_inline(pool_, count, kKeypointGrain, [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
       const int best = order_[k];
       const int pixel = candidate_pixel_[best];

@@ -57,9 +57,6 @@ class SparseKeypointSelector {
   int dropped_candidates() const { return dropped_candidates_; }
 
  private:
-  // Runs fn(begin, end) on ranges of [0, n) at multiples of `grain`: on the pool, or in one call.
-  template <class F>
-  void for_ranges(int n, int grain, F&& fn);
   // Steps 1-2 in one scan of the whole heatmap into the whole scratch, on the calling thread:
   // when a band found more candidates than its share holds.
   int score_candidates_in_one_scan(const SparseMaps& maps, float threshold);

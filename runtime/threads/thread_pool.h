@@ -72,4 +72,14 @@ class ThreadPool {
   std::atomic<bool> stop_{false};
 };
 
+// pool->parallel_for(n, grain, fn), or fn(0, n) on the calling thread when there is no pool: for
+// the components that take an optional pool (nullptr: the calling thread only).
+template <class F>
+void parallel_for_or_inline(ThreadPool* pool, int n, int grain, F&& fn) {
+  if (pool != nullptr)
+    pool->parallel_for(n, grain, fn);
+  else if (n > 0)
+    fn(0, n);
+}
+
 }  // namespace xfeat

@@ -52,12 +52,6 @@ Status ImagePyramid::build(const image::GrayView& frame, ThreadPool* pool) {
   }
   // Every row of a level, and of its gradients, is computed alone: split over the pool by rows.
   constexpr int kRowGrain = 8;
-  const auto for_rows = [pool](int rows, const auto& fn) {
-    if (pool != nullptr)
-      pool->parallel_for(rows, kRowGrain, fn);
-    else
-      fn(0, rows);
-  };
   int w = frame.width, h = frame.height;
   for (int l = 0; l < levels_; ++l) {
     kernels::LkPlane& p = planes_[l];
@@ -65,13 +59,14 @@ Status ImagePyramid::build(const image::GrayView& frame, ThreadPool* pool) {
     p.data = storage_.data() + offsets_[l] + static_cast<size_t>(pad_) * p.stride + pad_;
     float* origin = const_cast<float*>(p.data);
     if (l == 0) {
-      for_rows(h, [&](int begin, int end) {
+      parallel_for_or_inline(pool, h, kRowGrain, [&](int begin, int end) {
         for (int y = begin; y < end; ++y)
           kernels::u8_to_f32__generic(1, w, frame.row(y), frame.stride_bytes, 1.0f, origin + static_cast<ptrdiff_t>(y) * p.stride);
       });
     } else {
       const kernels::LkPlane& above = planes_[l - 1];
-      for_rows(h, [&](int begin, int end) {  // output rows [begin, end) read input rows 2 begin - 2 ..
+      // Output rows [begin, end) read input rows 2 begin - 2 .. 2 end (the padding covers the edges).
+      parallel_for_or_inline(pool, h, kRowGrain, [&](int begin, int end) {
         kernels::f32_pyramid_down2__generic(2 * (end - begin), above.width,
                                             above.data + static_cast<ptrdiff_t>(2 * begin) * above.stride, above.stride,
                                             origin + static_cast<ptrdiff_t>(begin) * p.stride, p.stride);
@@ -82,7 +77,7 @@ Status ImagePyramid::build(const image::GrayView& frame, ThreadPool* pool) {
     const ptrdiff_t first = -static_cast<ptrdiff_t>(pad_ - 1) * (p.stride + 1);
     const size_t at = static_cast<size_t>(p.data - storage_.data());
     p.gx = gx_.data() + at, p.gy = gy_.data() + at;
-    for_rows(h + 2 * (pad_ - 1), [&](int begin, int end) {
+    parallel_for_or_inline(pool, h + 2 * (pad_ - 1), kRowGrain, [&](int begin, int end) {
       const ptrdiff_t o = first + static_cast<ptrdiff_t>(begin) * p.stride;
       kernels::f32_scharr_gradients__generic(end - begin, w + 2 * (pad_ - 1), p.data + o, p.stride,
                                              const_cast<float*>(p.gx) + o, const_cast<float*>(p.gy) + o);

@@ -156,10 +156,7 @@ void LkTracker::propagate_tracks() {
       }
     }
   };
-  if (pool_ != nullptr && parts_ > 1)
-    pool_->parallel_for(parts_, 1, parts);
-  else
-    parts(0, parts_);
+  parallel_for_or_inline(pool_, parts_, 1, parts);
 }
 
 void LkTracker::recover(const Features& current) {
