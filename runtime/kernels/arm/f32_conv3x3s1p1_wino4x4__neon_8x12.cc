@@ -63,30 +63,23 @@ TileBlock make_block(int first, int count, int tiles_x) {
   return b;
 }
 
-// Image columns x .. x + 3 of row `src`, zero outside 0..w-1.
-inline float32x4_t load_columns(const float* src, int w, int x) {
-  if (x >= 0 && x + 4 <= w) return vld1q_f32(src + x);
-  float lanes[4];
-  for (int k = 0; k < 4; ++k) lanes[k] = x + k >= 0 && x + k < w ? src[x + k] : 0.0f;
-  return vld1q_f32(lanes);
-}
-
-// The panels of a run of n consecutive tiles of one tile row: lo[i] = image row `src` (nullptr:
-// all padding) at column x0 + i, hi[i] at column x0 + 4 + i, zero outside 0..w-1, i < 4n. hi is lo
-// 4 columns on, so each 4 columns are loaded once and stored twice.
+// The panels of a run of n (1..4) consecutive tiles of one tile row: lo[i] = image row `src`
+// (nullptr: all padding) at column x0 + i, hi[i] at column x0 + 4 + i, zero outside 0..w-1, i < 4n.
+// The 4n + 4 columns go through a zero-padded line first, their inside part copied in vectors, so
+// no column is tested on its own.
 void copy_run(const float* src, int w, int x0, int n, float* lo, float* hi) {
   const int floats = kTile * n;
-  if (src == nullptr) {
-    std::fill(lo, lo + floats, 0.0f);
-    std::fill(hi, hi + floats, 0.0f);
-    return;
+  alignas(16) float line[kTile * 4 + kTile];
+  for (int i = 0; i < floats + kTile; i += kTile) vst1q_f32(line + i, vdupq_n_f32(0.0f));
+  if (src != nullptr) {
+    const int begin = std::max(-x0, 0), end = std::min(w - x0, floats + kTile);
+    int i = begin;
+    for (; i + kTile <= end; i += kTile) vst1q_f32(line + i, vld1q_f32(src + x0 + i));
+    for (; i < end; ++i) line[i] = src[x0 + i];
   }
-  float32x4_t v = load_columns(src, w, x0);
   for (int i = 0; i < floats; i += kTile) {
-    const float32x4_t next = load_columns(src, w, x0 + i + kTile);
-    vst1q_f32(lo + i, v);
-    vst1q_f32(hi + i, next);
-    v = next;
+    vst1q_f32(lo + i, vld1q_f32(line + i));
+    vst1q_f32(hi + i, vld1q_f32(line + i + kTile));
   }
 }
 
