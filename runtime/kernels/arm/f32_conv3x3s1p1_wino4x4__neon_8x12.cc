@@ -63,20 +63,24 @@ TileBlock make_block(int first, int count, int tiles_x) {
   return b;
 }
 
-// The panels of a run of n (1..4) consecutive tiles of one tile row: lo[i] = image row `src`
-// (nullptr: all padding) at column x0 + i, hi[i] at column x0 + 4 + i, zero outside 0..w-1, i < 4n.
-// The 4n + 4 columns go through a zero-padded line first, their inside part copied in vectors, so
-// no column is tested on its own.
+// line[i] = image row `src` (nullptr: all padding) at column x0 + i for i < floats (at most 20),
+// zero outside 0..w-1: zeroed first, the inside part copied in vectors, so no column is tested on
+// its own.
+void fill_line(const float* src, int w, int x0, int floats, float* line) {
+  for (int i = 0; i < floats; i += kTile) vst1q_f32(line + i, vdupq_n_f32(0.0f));
+  if (src == nullptr) return;
+  const int begin = std::max(-x0, 0), end = std::min(w - x0, floats);
+  int i = begin;
+  for (; i + kTile <= end; i += kTile) vst1q_f32(line + i, vld1q_f32(src + x0 + i));
+  for (; i < end; ++i) line[i] = src[x0 + i];
+}
+
+// The panels of a run of n (1..3) consecutive tiles of one tile row, part of a group that spans
+// tile rows: lo[i] = column x0 + i of the padded row (fill_line), hi[i] = column x0 + 4 + i, i < 4n.
 void copy_run(const float* src, int w, int x0, int n, float* lo, float* hi) {
   const int floats = kTile * n;
   alignas(16) float line[kTile * 4 + kTile];
-  for (int i = 0; i < floats + kTile; i += kTile) vst1q_f32(line + i, vdupq_n_f32(0.0f));
-  if (src != nullptr) {
-    const int begin = std::max(-x0, 0), end = std::min(w - x0, floats + kTile);
-    int i = begin;
-    for (; i + kTile <= end; i += kTile) vst1q_f32(line + i, vld1q_f32(src + x0 + i));
-    for (; i < end; ++i) line[i] = src[x0 + i];
-  }
+  fill_line(src, w, x0, floats + kTile, line);
   for (int i = 0; i < floats; i += kTile) {
     vst1q_f32(lo + i, vld1q_f32(line + i));
     vst1q_f32(hi + i, vld1q_f32(line + i + kTile));
@@ -95,7 +99,9 @@ struct InputJob {
   float* v;
 };
 
-// A border group's rows: lo then hi per row (copy_run), plus the ignored row 6.
+// A border group's rows, plus the ignored row 6. A group of one run of tiles holds the padded image
+// row (fill_line: columns 4-5 of a tile are columns 0-1 of the next, 4 floats on, as in the
+// image); one that spans tile rows holds lo then hi (copy_run per run).
 struct InputPanel {
   float rows[kInputTile + 1][2 * kTile * 4];
 };
@@ -255,11 +261,12 @@ void transform_input(int in_c, int h, int w, const float* in, const TileBlock& b
   const size_t plane = static_cast<size_t>(h) * w;
   const int groups = b.tiles4 / 4;
   bool direct[kBlockTiles / 4];
+  int runs[kBlockTiles / 4];  // runs of consecutive tiles of one tile row in the group
   for (int g = 0; g < groups; ++g) {
     const int i0 = 4 * g;
-    bool row = true;  // consecutive tiles of one tile row
-    for (int i = 1; i < 4; ++i) row = row && b.oy[i0 + i] == b.oy[i0] && b.ox[i0 + i] == b.ox[i0] + i * kTile;
-    direct[g] = row && b.oy[i0] >= 1 && b.oy[i0] + 5 < h && b.ox[i0] >= 1 && b.ox[i0] + 18 < w;
+    runs[g] = 1;
+    for (int i = i0 + 1; i < i0 + 4; ++i) runs[g] += b.oy[i] != b.oy[i - 1] || b.ox[i] != b.ox[i - 1] + kTile;
+    direct[g] = runs[g] == 1 && b.oy[i0] >= 1 && b.oy[i0] + 5 < h && b.ox[i0] >= 1 && b.ox[i0] + 18 < w;
   }
   alignas(16) InputPanel panels[2];  // two jobs in flight
   for (InputPanel& p : panels) std::fill(p.rows[kInputTile], p.rows[kInputTile] + 2 * kTile * 4, 0.0f);
@@ -280,20 +287,28 @@ void transform_input(int in_c, int h, int w, const float* in, const TileBlock& b
       } else {
         InputPanel& p = panels[slot];
         slot ^= 1;
-        for (int i = i0; i < i0 + 4;) {
-          int n = 1;  // tiles of this run: same tile row, consecutive
-          while (i + n < i0 + 4 && b.oy[i + n] == b.oy[i] && b.ox[i + n] == b.ox[i] + n * kTile) ++n;
+        if (runs[g] == 1) {
           for (int r = 0; r < kInputTile; ++r) {
-            const int y = b.oy[i] - 1 + r;
-            const float* row = y >= 0 && y < h ? src + static_cast<size_t>(y) * w : nullptr;
-            float* lo = p.rows[r] + kTile * (i - i0);
-            copy_run(row, w, b.ox[i] - 1, n, lo, lo + kPanelHiBytes / sizeof(float));
+            const int y = b.oy[i0] - 1 + r;
+            fill_line(y >= 0 && y < h ? src + static_cast<size_t>(y) * w : nullptr, w, b.ox[i0] - 1,
+                      kTile * 4 + kTile, p.rows[r]);
           }
-          i += n;
+        } else {
+          for (int i = i0; i < i0 + 4;) {
+            int n = 1;  // tiles of this run: same tile row, consecutive
+            while (i + n < i0 + 4 && b.oy[i + n] == b.oy[i] && b.ox[i + n] == b.ox[i] + n * kTile) ++n;
+            for (int r = 0; r < kInputTile; ++r) {
+              const int y = b.oy[i] - 1 + r;
+              const float* row = y >= 0 && y < h ? src + static_cast<size_t>(y) * w : nullptr;
+              float* lo = p.rows[r] + kTile * (i - i0);
+              copy_run(row, w, b.ox[i] - 1, n, lo, lo + kPanelHiBytes / sizeof(float));
+            }
+            i += n;
+          }
         }
         job.lo = p.rows[0];
         job.row_bytes = kPanelRowBytes;
-        job.hi_bytes = kPanelHiBytes;
+        job.hi_bytes = runs[g] == 1 ? kTile * sizeof(float) : kPanelHiBytes;
       }
       if (has_pending) {
         transform_input_pair(pending, job, pos_bytes);
