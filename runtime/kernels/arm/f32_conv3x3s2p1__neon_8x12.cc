@@ -57,7 +57,28 @@ struct Stride2Packing {
       even[i] = at(x0 + 2 * i);
       odd[i] = at(x0 + 2 * i + 1);
     }
-    for (; i + 4 <= half && x0 + 2 * i + 8 <= w; i += 4) {
+    // Columns x0 + 2i and x0 + 2i + 1 are both inside for i < inside. 8 pairs a step, one counter
+    // (two vld2q, an stp each for even and odd): 15 estimated cycles, where 4 pairs a step under
+    // two bound tests cost 22.
+    const int inside = std::min(half, (w - x0) / 2);
+    if (const int steps = (inside - i) / 8; steps > 0) {
+      const float* s = src + x0 + 2 * i;
+      const float* s8 = s + 8;
+      float* e = even + i;
+      float* o = odd + i;
+      int k = steps;
+      asm volatile(
+          "1:\n"
+          "ld2 {v0.4s, v1.4s}, [%[s]]\n ld2 {v2.4s, v3.4s}, [%[s8]]\n"
+          "add %[s], %[s], #64\n add %[s8], %[s8], #64\n subs %w[k], %w[k], #1\n"
+          "stp q0, q2, [%[e]]\n stp q1, q3, [%[o]]\n add %[e], %[e], #32\n add %[o], %[o], #32\n"
+          "b.ne 1b\n"
+          : [s] "+r"(s), [s8] "+r"(s8), [e] "+r"(e), [o] "+r"(o), [k] "+r"(k)
+          :
+          : "cc", "memory", "v0", "v1", "v2", "v3");
+      i += 8 * steps;
+    }
+    for (; i + 4 <= inside; i += 4) {
       const float32x4x2_t v = vld2q_f32(src + x0 + 2 * i);
       vst1q_f32(even + i, v.val[0]);
       vst1q_f32(odd + i, v.val[1]);
