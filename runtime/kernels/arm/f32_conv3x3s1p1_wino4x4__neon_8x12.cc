@@ -345,6 +345,7 @@ void transform_output(const float* m, int j, float bias, int h, int w, const Til
   const float32x4_t vbias = vdupq_n_f32(bias), vmin = vdupq_n_f32(out_min), vmax = vdupq_n_f32(out_max);
   for (int i0 = 0; i0 < nt; i0 += 4) {
     float32x4_t t[kInputTile][kTile];  // M A, row by row
+#pragma GCC unroll 2  // two independent rows per step: 1% of the kernel (3 or 6: none)
     for (int r = 0; r < kInputTile; ++r) {
       float32x4_t row[kInputTile];
       for (int c = 0; c < kInputTile; ++c)
