@@ -338,47 +338,64 @@ void multiply(int in_c, const float* u, const float* v, float* m) {
   }
 }
 
-// Output channel j of the block: Y = A^T (M A) + bias, clamped, into its plane `out`.
-void transform_output(const float* m, int j, float bias, int h, int w, const TileBlock& b, float* out,
-                      float out_min, float out_max) {
+// Output channels j .. j + NC - 1 of the block: Y = A^T (M A) + bias, clamped, into their planes
+// out + k * plane. NC = 2 interleaves two channels' independent arithmetic.
+template <int NC>
+void transform_output(const float* m, int j, const float* bias, int h, int w, const TileBlock& b, float* out,
+                      size_t plane, float out_min, float out_max) {
   const int nt = b.tiles;
-  const float32x4_t vbias = vdupq_n_f32(bias), vmin = vdupq_n_f32(out_min), vmax = vdupq_n_f32(out_max);
+  const float32x4_t vmin = vdupq_n_f32(out_min), vmax = vdupq_n_f32(out_max);
   for (int i0 = 0; i0 < nt; i0 += 4) {
-    float32x4_t t[kInputTile][kTile];  // M A, row by row
+    float32x4_t t[NC][kInputTile][kTile];  // M A, row by row
 #pragma GCC unroll 2  // two independent rows per step: 1% of the kernel (3 or 6: none)
     for (int r = 0; r < kInputTile; ++r) {
-      float32x4_t row[kInputTile];
-      for (int c = 0; c < kInputTile; ++c)
-        row[c] = vld1q_f32(m + ((r * kInputTile + c) * kBlockChannels + j) * kBlockTiles + i0);
-      winograd::output_transform_1d(row, t[r]);
+      for (int k = 0; k < NC; ++k) {
+        float32x4_t row[kInputTile];
+        for (int c = 0; c < kInputTile; ++c)
+          row[c] = vld1q_f32(m + ((r * kInputTile + c) * kBlockChannels + j + k) * kBlockTiles + i0);
+        winograd::output_transform_1d(row, t[k][r]);
+      }
     }
-    float32x4_t y[kTile][kTile];  // y[row][col], lane = tile
+    float32x4_t y[NC][kTile][kTile];  // y[channel][row][col], lane = tile
     for (int c = 0; c < kTile; ++c) {
-      const float32x4_t col[kInputTile] = {t[0][c], t[1][c], t[2][c], t[3][c], t[4][c], t[5][c]};
-      float32x4_t o[kTile];
-      winograd::output_transform_1d(col, o);
-      for (int r = 0; r < kTile; ++r) y[r][c] = neon::clamp_f32x4(vaddq_f32(o[r], vbias), vmin, vmax);
+      for (int k = 0; k < NC; ++k) {
+        const float32x4_t col[kInputTile] = {t[k][0][c], t[k][1][c], t[k][2][c], t[k][3][c], t[k][4][c], t[k][5][c]};
+        float32x4_t o[kTile];
+        winograd::output_transform_1d(col, o);
+        const float32x4_t vbias = vdupq_n_f32(bias[k]);
+        for (int r = 0; r < kTile; ++r) y[k][r][c] = neon::clamp_f32x4(vaddq_f32(o[r], vbias), vmin, vmax);
+      }
     }
     const int tiles = std::min(4, nt - i0);
-    for (int r = 0; r < kTile; ++r) {
-      // Transpose: lane i of y[r][c] is tile i's column c.
-      const float32x4_t a01 = vtrn1q_f32(y[r][0], y[r][1]), b01 = vtrn2q_f32(y[r][0], y[r][1]);
-      const float32x4_t a23 = vtrn1q_f32(y[r][2], y[r][3]), b23 = vtrn2q_f32(y[r][2], y[r][3]);
-      const float32x4_t tile_cols[4] = {
-          vreinterpretq_f32_f64(vtrn1q_f64(vreinterpretq_f64_f32(a01), vreinterpretq_f64_f32(a23))),
-          vreinterpretq_f32_f64(vtrn1q_f64(vreinterpretq_f64_f32(b01), vreinterpretq_f64_f32(b23))),
-          vreinterpretq_f32_f64(vtrn2q_f64(vreinterpretq_f64_f32(a01), vreinterpretq_f64_f32(a23))),
-          vreinterpretq_f32_f64(vtrn2q_f64(vreinterpretq_f64_f32(b01), vreinterpretq_f64_f32(b23)))};
-      for (int i = 0; i < tiles; ++i) {
-        const int oy = b.oy[i0 + i] + r, ox = b.ox[i0 + i];
-        if (oy >= h) continue;
-        float* dst = out + static_cast<size_t>(oy) * w;
-        if (ox + kTile <= w) {
-          vst1q_f32(dst + ox, tile_cols[i]);
-        } else {
-          float lanes[4];
-          vst1q_f32(lanes, tile_cols[i]);
-          for (int c = 0; ox + c < w; ++c) dst[ox + c] = lanes[c];
+    // 4 consecutive tiles of one tile row, all inside: each output row is 4 contiguous vectors.
+    bool inside = tiles == 4 && b.oy[i0] + kTile <= h && b.ox[i0 + 3] + kTile <= w;
+    for (int i = 1; i < 4; ++i) inside = inside && b.oy[i0 + i] == b.oy[i0] && b.ox[i0 + i] == b.ox[i0] + i * kTile;
+    for (int k = 0; k < NC; ++k) {
+      for (int r = 0; r < kTile; ++r) {
+        // Transpose: lane i of y[r][c] is tile i's column c.
+        const float32x4_t a01 = vtrn1q_f32(y[k][r][0], y[k][r][1]), b01 = vtrn2q_f32(y[k][r][0], y[k][r][1]);
+        const float32x4_t a23 = vtrn1q_f32(y[k][r][2], y[k][r][3]), b23 = vtrn2q_f32(y[k][r][2], y[k][r][3]);
+        const float32x4_t tile_cols[4] = {
+            vreinterpretq_f32_f64(vtrn1q_f64(vreinterpretq_f64_f32(a01), vreinterpretq_f64_f32(a23))),
+            vreinterpretq_f32_f64(vtrn1q_f64(vreinterpretq_f64_f32(b01), vreinterpretq_f64_f32(b23))),
+            vreinterpretq_f32_f64(vtrn2q_f64(vreinterpretq_f64_f32(a01), vreinterpretq_f64_f32(a23))),
+            vreinterpretq_f32_f64(vtrn2q_f64(vreinterpretq_f64_f32(b01), vreinterpretq_f64_f32(b23)))};
+        if (inside) {
+          float* dst = out + k * plane + static_cast<size_t>(b.oy[i0] + r) * w + b.ox[i0];
+          for (int i = 0; i < 4; ++i) vst1q_f32(dst + kTile * i, tile_cols[i]);
+          continue;
+        }
+        for (int i = 0; i < tiles; ++i) {
+          const int oy = b.oy[i0 + i] + r, ox = b.ox[i0 + i];
+          if (oy >= h) continue;
+          float* dst = out + k * plane + static_cast<size_t>(oy) * w;
+          if (ox + kTile <= w) {
+            vst1q_f32(dst + ox, tile_cols[i]);
+          } else {
+            float lanes[4];
+            vst1q_f32(lanes, tile_cols[i]);
+            for (int c = 0; ox + c < w; ++c) dst[ox + c] = lanes[c];
+          }
         }
       }
     }
@@ -407,8 +424,11 @@ void f32_conv3x3s1p1_wino4x4__neon_8x12(int in_c, int h, int w, const float* in,
       if (b.tiles4 == 12) multiply<12>(in_c, u, v, m);
       else if (b.tiles4 == 8) multiply<8>(in_c, u, v, m);
       else multiply<4>(in_c, u, v, m);
-      for (int j = 0; j < std::min(kBlockChannels, out_c - oc0); ++j)
-        transform_output(m, j, bias[oc0 + j], h, w, b, out + (oc0 + j) * plane, out_min, out_max);
+      const int channels = std::min(kBlockChannels, out_c - oc0);
+      int j = 0;
+      for (; j + 2 <= channels; j += 2)
+        transform_output<2>(m, j, bias + oc0 + j, h, w, b, out + (oc0 + j) * plane, plane, out_min, out_max);
+      if (j < channels) transform_output<1>(m, j, bias + oc0 + j, h, w, b, out + (oc0 + j) * plane, plane, out_min, out_max);
     }
   }
 }
