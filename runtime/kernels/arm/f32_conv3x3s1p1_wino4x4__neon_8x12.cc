@@ -18,8 +18,9 @@
 //  2. per block of 8 output channels and each of the 36 positions, the GEMM M = U V over the input
 //     channels in an 8 x 12 register tile (neon_tile.h: one 8-float weight column, three 4-float V
 //     loads, 24 fmla by lane per channel), stored as M[36][8][12];
-//  3. output transform Y = A^T (M A) per output channel, 4 tiles per vector, + bias, clamp; a 4x4
-//     transpose turns it into each tile's 4 columns, stored where the image has them.
+//  3. output transform Y = A^T (M A) per output channel (two at a time), 4 tiles per vector, +
+//     bias, clamp; a 4x4 transpose turns it into each tile's 4 columns, stored where the image
+//     has them.
 // Tails: a last block of 1-11 tiles runs 4-, 8- or 12-wide (the extra tiles repeat its last tile;
 // their outputs are not stored); tiles sticking out of the image store only their pixels inside it.
 #include <arm_neon.h>
@@ -255,8 +256,8 @@ void transform_input_pair(const InputJob& a, const InputJob& b, ptrdiff_t pos_by
 // V[36][in_c][12] of the block's tiles: per channel, each group of 4 tiles is a job, run two at a
 // time (consecutive jobs, across channels). A group reads the image directly when its tiles are
 // consecutive in one tile row and their 6 rows (and the ignored row 6) and columns -1..18 from the
-// first tile's lie inside the image; else its rows are copied into a zero-padded panel (copy_run
-// per run of consecutive tiles, one pass over each image row).
+// first tile's lie inside the image; else its rows are copied into a zero-padded panel
+// (InputPanel).
 void transform_input(int in_c, int h, int w, const float* in, const TileBlock& b, float* v) {
   const size_t plane = static_cast<size_t>(h) * w;
   const int groups = b.tiles4 / 4;
