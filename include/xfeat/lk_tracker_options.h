@@ -28,7 +28,10 @@ struct LkTrackerOptions {
   // prediction: under 0.025 px). Measured on the dev sets against 0.01 px everywhere: fewer
   // iterations and no less precise (98.0 -> 98.8% within 1 px on the normal set, 91.8 -> 94.2% on
   // the hard one: once the motion prediction is good, further steps mostly follow noise).
-  LkRefineParams lk{/*half_window: 15x15*/ 7, /*max_iterations*/ 20, /*epsilon px*/ 0.1f};
+  // At most 8 iterations per level: a refinement still moving after 8 is mostly one that ends
+  // anyway (a weak or repetitive patch); against 20, the dev sets keep their precision and the
+  // TUM frames take 8-20% fewer iterations.
+  LkRefineParams lk{/*half_window: 15x15*/ 7, /*max_iterations*/ 8, /*epsilon px*/ 0.1f};
   // The window on the coarser levels (<= lk.half_window): they only have to land within the finest
   // level's reach, and 11x11 costs 45% less than 15x15 (measured no less precise on the dev sets).
   int coarse_half_window = 5;

@@ -135,9 +135,11 @@ bool LkTracker::propagate(int i, float* scratch) {
   const ImagePyramid& cur = pyramids_[1 - prev_];
   float qx, qy, bx, by;
   if (!refine(prev, cur, options_.levels, x, y, gx, gy, scratch, &qx, &qy)) return false;
-  // Backward from the refined point, on the finest fb_levels: the prediction's error carried back
-  // as the guess (a forward step gone wrong lands where the backward one cannot return).
-  if (!refine(cur, prev, options_.fb_levels, qx, qy, x + (qx - gx), y + (qy - gy), scratch, &bx, &by)) return false;
+  // Backward from the refined point, on the finest fb_levels, starting where the track was: a
+  // forward step gone wrong lands on a patch that does not lead back there. (Carrying the
+  // prediction's error back into the guess instead costs the backward refinement as many
+  // iterations as the forward one, for a check measured no stricter on the dev sets.)
+  if (!refine(cur, prev, options_.fb_levels, qx, qy, x, y, scratch, &bx, &by)) return false;
   const float fb2 = (bx - x) * (bx - x) + (by - y) * (by - y);
   if (!(fb2 <= options_.max_fb_error_px * options_.max_fb_error_px)) return false;
   new_x_[i] = qx, new_y_[i] = qy;
