@@ -36,6 +36,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
     arm/f32_linear__neon_8x8.cc
     arm/f32_resize_bilinear__neon_x4.cc
     arm/f32_resize_bilinear_scaled__neon_x4.cc
+    arm/f32_scharr_gradients__neon_x8.cc
     arm/f32_softmax_heatmap8__neon_rr2_p5_x4.cc
     arm/f32_space_to_depth8__neon_x4.cc)
   set(_xfeat_neon_scheduled_kernels

@@ -5,8 +5,22 @@
 
 #include "runtime/kernels/generic/kernels.h"
 #include "runtime/threads/thread_pool.h"
+#if defined(__aarch64__)
+#include "runtime/kernels/arm/kernels_neon.h"
+#endif
 
 namespace xfeat {
+namespace {
+
+// The gradient kernel of this build (the aarch64 build compiles the NEON kernels,
+// runtime/kernels/CMakeLists.txt).
+#if defined(__aarch64__)
+constexpr auto scharr_gradients = &kernels::f32_scharr_gradients__neon_x8;
+#else
+constexpr auto scharr_gradients = &kernels::f32_scharr_gradients__generic;
+#endif
+
+}  // namespace
 
 ImagePyramid::ImagePyramid(int max_width, int max_height, int levels, int pad)
     : max_width_(std::max(max_width, 1)),
@@ -79,8 +93,8 @@ Status ImagePyramid::build(const image::GrayView& frame, ThreadPool* pool) {
     p.gx = gx_.data() + at, p.gy = gy_.data() + at;
     parallel_for_or_inline(pool, h + 2 * (pad_ - 1), kRowGrain, [&](int begin, int end) {
       const ptrdiff_t o = first + static_cast<ptrdiff_t>(begin) * p.stride;
-      kernels::f32_scharr_gradients__generic(end - begin, w + 2 * (pad_ - 1), p.data + o, p.stride,
-                                             const_cast<float*>(p.gx) + o, const_cast<float*>(p.gy) + o);
+      scharr_gradients(end - begin, w + 2 * (pad_ - 1), p.data + o, p.stride, const_cast<float*>(p.gx) + o,
+                       const_cast<float*>(p.gy) + o);
     });
     w = (w + 1) / 2, h = (h + 1) / 2;
   }

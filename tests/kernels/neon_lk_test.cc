@@ -5,6 +5,7 @@
 // same status and iteration count, positions within 1e-3 level pixels, correlation within 1e-4 (the
 // few points that oscillate until the iteration budget end wherever rounding leaves them are not
 // compared); the NEON pair against the generic pair, the same status and positions within 1e-3.
+// The Scharr gradients: bit-exact.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -109,6 +110,24 @@ TEST(NeonLk, MatchesGenericWithinTolerance) {
   }
   EXPECT_GT(compared, 200);
   EXPECT_LT(unconverged, compared);
+}
+
+// The gradients the templates sample: bit-exact with the generic kernel, for widths with every
+// tail (w mod 8) and random values of both signs.
+TEST(NeonScharr, BitExactWithGeneric) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> value(-300.0f, 300.0f);
+  for (int w : {1, 2, 3, 7, 8, 9, 15, 16, 17, 23, 502}) {
+    const int h = 5, stride = w + 6;
+    std::vector<float> plane(static_cast<size_t>(stride) * (h + 2));
+    for (float& v : plane) v = value(rng);
+    const float* in = plane.data() + stride + 3;  // row 0, column 0: one row and three columns around
+    std::vector<float> gx(plane.size(), -1.0f), gy(gx), nx(gx), ny(gx);
+    f32_scharr_gradients__generic(h, w, in, stride, gx.data(), gy.data());
+    f32_scharr_gradients__neon_x8(h, w, in, stride, nx.data(), ny.data());
+    EXPECT_EQ(gx, nx) << "width " << w;  // also: nothing written outside the h x w outputs
+    EXPECT_EQ(gy, ny) << "width " << w;
+  }
 }
 
 }  // namespace

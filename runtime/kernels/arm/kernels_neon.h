@@ -34,6 +34,8 @@
 //     their terms' magnitudes), and where the generic pair converges, the NEON pair ends with the
 //     same status, positions within 1e-3 level pixels and correlation within 1e-4 (a typical
 //     difference is 1e-5 px: the sums' rounding moves a Gauss-Newton step far less than epsilon).
+//   scharr_gradients (f32_scharr_gradients__neon_x8): none, bit-exact: the fused multiply-adds
+//     GCC's -ffp-contract=fast build of the generic kernel makes (fma(3, a, 10 b), then + 3 c).
 //   instance_norm (f32_instance_norm__neon_x16 and its passes): the block sums are double sums of
 //     the same terms (fused x^2 in both) in another order (eight float64x2 accumulators), so each
 //     partial is within kInstanceNormBlock * DBL_EPSILON (2.3e-13) times the sum of its terms'
@@ -128,5 +130,8 @@ void f32_lk_template__neon_x4(const LkPlane& prev, float x, float y, int half_wi
                               LkTemplate* t);
 void f32_lk_iterate__neon_x4(const LkPlane& cur, const LkTemplate& t, float guess_x, float guess_y,
                              const LkParams& params, LkResult* result);
+
+// Scharr gradients of a plane (see f32_scharr_gradients__generic), 8 pixels per step.
+void f32_scharr_gradients__neon_x8(int h, int w, const float* in, int stride, float* gx, float* gy);
 
 }  // namespace xfeat::kernels
