@@ -8,9 +8,9 @@
 // [ceil(out_c/8)][in_c][8].
 //
 // Per tile and input channel: one 8-float weight load (a column of the tile), one 12-float load
-// of the input row (`pixels` floats apart between channels) and 24 fmla by lane, two channels per
-// loop iteration (58 instructions per 48 fmla with GCC 12); the tile stays in 24 q registers over
-// all input channels, so out is written once, clamped. Pixels run in chunks of kPixelChunk so the
+// of the input row (`pixels` floats apart between channels) and 24 fmla by lane, three channels per
+// loop iteration (neon::main_tile_8x12, inline asm); the tile stays in 24 q registers over all
+// input channels, so out is written once, clamped. Pixels run in chunks of kPixelChunk so the
 // chunk of the input (in_c x 96 floats, 24 KiB at 64 channels) stays in L1 while every output
 // block reads it.
 // Tails: pixels past the last multiple of 12 run as one 8x8 tile (8-11 left), one 8x4 tile (4-7
@@ -45,13 +45,17 @@ struct Block {
   float out_min, out_max;  // broadcast after each tile's loop, which needs the registers
 };
 
-// 8 output channels x NR pixels starting at pixel p (neon::Tile): NR = 12 is the main tile, 24
-// accumulators; per input channel one 8-float weight load, one NR-float input load, 8 * NR/4 fmla
-// by lane; NR = 8 and 4 are the tails of 8-11 and 4-7 pixels. Two input channels per iteration,
-// then the odd one.
-// Not inlined: inside the pixel loop GCC's allocator runs out of registers and adds moves to the
-// 8x12 tile's channel loop (62 instructions per 48 fmla instead of 58); the tails run at most once
-// per block and chunk, so their call costs nothing.
+// 8 output channels x 12 pixels starting at pixel p, the main tile: neon::main_tile_8x12.
+void tile_8x12(const Block& b, const float* in, size_t p) {
+  neon::main_tile_8x12(neon::consecutive_steps(b.weights, in + p, b.pixels, b.in_c), b.bias, b.c, p, true, b.out_min,
+                       b.out_max);
+}
+
+// 8 output channels x NR pixels starting at pixel p (neon::Tile), the tails of 8-11 (NR = 8) and
+// 4-7 (NR = 4) pixels: per input channel one 8-float weight load, one NR-float input load, 8 * NR/4
+// fmla by lane. Two input channels per iteration, then the odd one.
+// Not inlined: the tails run at most once per block and chunk, so their call costs nothing, and
+// they stay out of the pixel loop's registers.
 template <int NR>
 __attribute__((noinline)) void tile_8xNR(const Block& b, const float* in, size_t p) {
   neon::Tile<kTileRows, NR> t;
@@ -127,7 +131,7 @@ void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, co
       float* out_block = out + static_cast<size_t>(ob) * kTileRows * pixels;
       for (int j = 0; j < kTileRows; ++j) b.c[j] = neon::tile_row_ptr(out_block, b.pixels, j, valid);
       int p = p0;
-      for (; p + kMainTileCols <= end; p += kMainTileCols) tile_8xNR<kMainTileCols>(b, in, p);
+      for (; p + kMainTileCols <= end; p += kMainTileCols) tile_8x12(b, in, p);
       if (end - p >= kTileCols) {
         tile_8xNR<kTileCols>(b, in, p);
         p += kTileCols;

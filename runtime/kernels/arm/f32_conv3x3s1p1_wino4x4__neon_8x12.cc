@@ -133,14 +133,18 @@ template <int NR>
 void multiply(int in_c, const float* u, const float* v, float* m) {
   static const float kZero[kBlockChannels] = {};
   for (int p = 0; p < kPositions; ++p) {
-    neon::Tile<kBlockChannels, NR> t;
-    t.set_bias(kZero);
     const float* up = u + static_cast<size_t>(p) * in_c * kBlockChannels;
     const float* vp = v + static_cast<size_t>(p) * in_c * kBlockTiles;
-    for (int ic = 0; ic < in_c; ++ic) t.fma(up + ic * kBlockChannels, vp + ic * kBlockTiles);
     float* c[kBlockChannels];
     for (int j = 0; j < kBlockChannels; ++j) c[j] = m + (p * kBlockChannels + j) * kBlockTiles;
-    t.store(c, 0);
+    if constexpr (NR == kBlockTiles) {
+      neon::main_tile_8x12(neon::consecutive_steps(up, vp, kBlockTiles, in_c), kZero, c, 0, false, 0.0f, 0.0f);
+    } else {
+      neon::Tile<kBlockChannels, NR> t;
+      t.set_bias(kZero);
+      for (int ic = 0; ic < in_c; ++ic) t.fma(up + ic * kBlockChannels, vp + ic * kBlockTiles);
+      t.store(c, 0);
+    }
   }
 }
 

@@ -81,10 +81,17 @@ inline void conv3x3_tile_body(const PanelTiles& p, const float* w_block, const f
 // The 8-row tiles, never inlined: inlined into the block loop, the 8x12 tile's loop gets 4 vector
 // moves (91 instructions per 72 fmla instead of 87). Flattened: the body is inlined here whatever
 // its size.
+// The 8x12 tile is main_tile_8x12 (neon_tile.h), a panel row (its 3 taps) per loop iteration.
 template <int NR>
 __attribute__((noinline, flatten)) void conv3x3_tile_8rows(const PanelTiles& p, const float* w_block,
                                                            const float* bias, float* const c[kTileRows], int x) {
-  conv3x3_tile_body<kTileRows, NR>(p, w_block, bias, c, x);
+  if constexpr (NR == kMainTileCols) {
+    const float* x0 = p.panel + x;
+    main_tile_8x12(MainTileSteps{w_block, {x0, x0 + p.off1, x0 + p.off2}, p.span, static_cast<size_t>(p.rows), 0, 0},
+                   p.first ? bias : nullptr, c, 0, p.last, p.out_min, p.out_max);
+  } else {
+    conv3x3_tile_body<kTileRows, NR>(p, w_block, bias, c, x);
+  }
 }
 
 // The MR x NR tile: 8-row tiles out of line, 4-row ones left to GCC, which inlines them (GCC 12

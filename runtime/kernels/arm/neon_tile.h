@@ -7,6 +7,7 @@
 #include <arm_neon.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <utility>
 
@@ -115,5 +116,101 @@ struct Tile {
     });
   }
 };
+
+// The 8 x 12 main tile of the three convolution kernels (f32_conv1x1, f32_conv3x3 s1/s2 and the
+// Winograd GEMM, all 8 output channels x 12 columns) in one asm statement, its 24 accumulators in
+// v8-v31 (row j in v8+3j .. v10+3j) from the start to the store, so GCC moves none of them. Why
+// asm: GCC interleaves the loads with the fmla, and in the A53's in-order write-back anything that
+// follows an fmla waits for it; here each step's loads come first (the 12 inputs with one ld1 of 3
+// registers, then the 8 weights), one add per pointer and the loop count beside the first step's,
+// then its 24 fmla: the same fmla per accumulator in the same order as Tile::fma, so the results
+// are bit-identical. Three steps per iteration (86 instructions: one QEMU translation block).
+// Steps: first n3 iterations of three, step t at b[t] (all three advancing stride3 floats), then
+// n1 single steps at b[0] (advancing stride1); the weight columns are 8 floats apart from w.
+// Start: from bias (8 floats, every column of row j at bias[j]) or, with bias == nullptr, from
+// c[j] + x (a later chunk's partial sums). End: clamped to [out_min, out_max] if clamp, row j
+// stored to c[j] + x in descending order (aliased rows, tile_row_ptr).
+struct MainTileSteps {
+  const float* w;
+  const float* b[3];
+  size_t stride3, n3;
+  size_t stride1, n1;
+};
+
+inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kTileRows], size_t x, bool clamp,
+                           float out_min, float out_max) {
+#define XFEAT_MT_ROWS(M) \
+  M(0, 8, 9, 10, 0, 0) M(1, 11, 12, 13, 0, 1) M(2, 14, 15, 16, 0, 2) M(3, 17, 18, 19, 0, 3) \
+  M(4, 20, 21, 22, 1, 0) M(5, 23, 24, 25, 1, 1) M(6, 26, 27, 28, 1, 2) M(7, 29, 30, 31, 1, 3)
+#define XFEAT_MT_ROWS_DOWN(M) \
+  M(7, 29, 30, 31, 1, 3) M(6, 26, 27, 28, 1, 2) M(5, 23, 24, 25, 1, 1) M(4, 20, 21, 22, 1, 0) \
+  M(3, 17, 18, 19, 0, 3) M(2, 14, 15, 16, 0, 2) M(1, 11, 12, 13, 0, 1) M(0, 8, 9, 10, 0, 0)
+#define XFEAT_MT_REGS(a0, a1, a2) "{v" #a0 ".4s, v" #a1 ".4s, v" #a2 ".4s}"
+#define XFEAT_MT_DUP(j, a0, a1, a2, r, lane) \
+  "dup v" #a0 ".4s, v" #r ".s[" #lane "]\n dup v" #a1 ".4s, v" #r ".s[" #lane "]\n dup v" #a2 ".4s, v" #r ".s[" #lane "]\n"
+#define XFEAT_MT_ROW_PTR(j) "ldr %[t], [%[c], #" #j " * 8]\n add %[t], %[t], %[x]\n"
+#define XFEAT_MT_LOAD(j, a0, a1, a2, r, lane) XFEAT_MT_ROW_PTR(j) "ld1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[t]]\n"
+#define XFEAT_MT_STORE(j, a0, a1, a2, r, lane) XFEAT_MT_ROW_PTR(j) "st1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[t]]\n"
+#define XFEAT_MT_CLAMP(j, a0, a1, a2, r, lane)                                                      \
+  "fmax v" #a0 ".4s, v" #a0 ".4s, v0.4s\n fmax v" #a1 ".4s, v" #a1 ".4s, v0.4s\n fmax v" #a2 ".4s, v" #a2 \
+  ".4s, v0.4s\n fmin v" #a0 ".4s, v" #a0 ".4s, v1.4s\n fmin v" #a1 ".4s, v" #a1 ".4s, v1.4s\n fmin v" #a2 \
+  ".4s, v" #a2 ".4s, v1.4s\n"
+#define XFEAT_MT_FMLA(j, a0, a1, a2, r, lane)                                                       \
+  "fmla v" #a0 ".4s, v2.4s, v" #r ".s[" #lane "]\n fmla v" #a1 ".4s, v3.4s, v" #r ".s[" #lane "]\n fmla v" #a2 \
+  ".4s, v4.4s, v" #r ".s[" #lane "]\n"
+#define XFEAT_MT_STEP(bp, wofs) \
+  "ld1 {v2.4s, v3.4s, v4.4s}, [%[" bp "]]\n ldp q0, q1, [%[w], #" wofs "]\n"
+  uint32_t lo, hi;  // the clamp bounds' bits, broadcast by dup from a general register
+  static_assert(sizeof(float) == sizeof(uint32_t), "binary32");
+  __builtin_memcpy(&lo, &out_min, sizeof lo);
+  __builtin_memcpy(&hi, &out_max, sizeof hi);
+  const float* b0 = s.b[0];
+  const float* b1 = s.b[1];
+  const float* b2 = s.b[2];
+  const size_t stride3 = s.stride3 * sizeof(float), stride1 = s.stride1 * sizeof(float);
+  const size_t xb = x * sizeof(float);
+  uintptr_t t;
+  asm volatile(
+      "cbz %[bias], 1f\n"
+      "ldp q0, q1, [%[bias]]\n" XFEAT_MT_ROWS(XFEAT_MT_DUP) "b 2f\n"
+      "1:\n" XFEAT_MT_ROWS(XFEAT_MT_LOAD)
+      "2:\n cbz %[n3], 4f\n"
+      "3:\n" XFEAT_MT_STEP("b0", "0")
+      "add %[b0], %[b0], %[stride3]\n add %[w], %[w], #96\n subs %[n3], %[n3], #1\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
+      XFEAT_MT_STEP("b1", "-64") "add %[b1], %[b1], %[stride3]\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
+      XFEAT_MT_STEP("b2", "-32") "add %[b2], %[b2], %[stride3]\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
+      "b.ne 3b\n"
+      "4:\n cbz %[n1], 6f\n"
+      "5:\n" XFEAT_MT_STEP("b0", "0")
+      "add %[b0], %[b0], %[stride1]\n add %[w], %[w], #32\n subs %[n1], %[n1], #1\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
+      "b.ne 5b\n"
+      "6:\n cbz %w[clamp], 7f\n"
+      "dup v0.4s, %w[lo]\n dup v1.4s, %w[hi]\n" XFEAT_MT_ROWS(XFEAT_MT_CLAMP)
+      "7:\n" XFEAT_MT_ROWS_DOWN(XFEAT_MT_STORE)
+      : [w] "+&r"(s.w), [b0] "+&r"(b0), [b1] "+&r"(b1), [b2] "+&r"(b2), [n3] "+&r"(s.n3), [n1] "+&r"(s.n1),
+        [t] "=&r"(t)
+      : [stride3] "r"(stride3), [stride1] "r"(stride1), [bias] "r"(bias), [c] "r"(c), [x] "r"(xb),
+        [clamp] "r"(static_cast<uint32_t>(clamp)), [lo] "r"(lo), [hi] "r"(hi)
+      : "cc", "memory", "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11", "v12", "v13",
+        "v14", "v15", "v16", "v17", "v18", "v19", "v20", "v21", "v22", "v23", "v24", "v25", "v26", "v27", "v28",
+        "v29", "v30", "v31");
+#undef XFEAT_MT_ROWS
+#undef XFEAT_MT_ROWS_DOWN
+#undef XFEAT_MT_REGS
+#undef XFEAT_MT_DUP
+#undef XFEAT_MT_ROW_PTR
+#undef XFEAT_MT_LOAD
+#undef XFEAT_MT_STORE
+#undef XFEAT_MT_CLAMP
+#undef XFEAT_MT_FMLA
+#undef XFEAT_MT_STEP
+}
+
+// k >= 1 consecutive steps from w and b (inputs b_stride floats apart) as main_tile_8x12's steps:
+// three per iteration, then the last k % 3.
+inline MainTileSteps consecutive_steps(const float* w, const float* b, size_t b_stride, int k) {
+  const size_t n3 = static_cast<size_t>(k / 3);
+  return MainTileSteps{w, {b, b + b_stride, b + 2 * b_stride}, 3 * b_stride, n3, b_stride, static_cast<size_t>(k % 3)};
+}
 
 }  // namespace xfeat::kernels::neon
