@@ -122,9 +122,10 @@ struct Tile {
 // v8-v31 (row j in v8+3j .. v10+3j) from the start to the store, so GCC moves none of them. Why
 // asm: GCC interleaves the loads with the fmla, and in the A53's in-order write-back anything that
 // follows an fmla waits for it; here each step's loads come first (the 12 inputs with one ld1 of 3
-// registers, then the 8 weights), one add per pointer and the loop count beside the first step's,
-// then its 24 fmla: the same fmla per accumulator in the same order as Tile::fma, so the results
-// are bit-identical. Three steps per iteration (86 instructions: one QEMU translation block).
+// registers, then the 8 weights) and its pointer's add (the weights' add and the loop count go
+// with the first step's), then its 24 fmla: the same fmla per accumulator in the same order as
+// Tile::fma, so the results are bit-identical. Three steps per iteration (84 instructions: one
+// QEMU translation block). The row pointers are operands, so the stores wait for no address load.
 // Steps: first n3 iterations of three, step t at b[t] (all three advancing stride3 floats), then
 // n1 single steps at b[0] (advancing stride1); the weight columns are 8 floats apart from w.
 // Start: from bias (8 floats, every column of row j at bias[j]) or, with bias == nullptr, from
@@ -148,9 +149,8 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
 #define XFEAT_MT_REGS(a0, a1, a2) "{v" #a0 ".4s, v" #a1 ".4s, v" #a2 ".4s}"
 #define XFEAT_MT_DUP(j, a0, a1, a2, r, lane) \
   "dup v" #a0 ".4s, v" #r ".s[" #lane "]\n dup v" #a1 ".4s, v" #r ".s[" #lane "]\n dup v" #a2 ".4s, v" #r ".s[" #lane "]\n"
-#define XFEAT_MT_ROW_PTR(j) "ldr %[t], [%[c], #" #j " * 8]\n add %[t], %[t], %[x]\n"
-#define XFEAT_MT_LOAD(j, a0, a1, a2, r, lane) XFEAT_MT_ROW_PTR(j) "ld1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[t]]\n"
-#define XFEAT_MT_STORE(j, a0, a1, a2, r, lane) XFEAT_MT_ROW_PTR(j) "st1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[t]]\n"
+#define XFEAT_MT_LOAD(j, a0, a1, a2, r, lane) "ld1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[c" #j "]]\n"
+#define XFEAT_MT_STORE(j, a0, a1, a2, r, lane) "st1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[c" #j "]]\n"
 #define XFEAT_MT_CLAMP(j, a0, a1, a2, r, lane)                                                      \
   "fmax v" #a0 ".4s, v" #a0 ".4s, v0.4s\n fmax v" #a1 ".4s, v" #a1 ".4s, v0.4s\n fmax v" #a2 ".4s, v" #a2 \
   ".4s, v0.4s\n fmin v" #a0 ".4s, v" #a0 ".4s, v1.4s\n fmin v" #a1 ".4s, v" #a1 ".4s, v1.4s\n fmin v" #a2 \
@@ -168,8 +168,6 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
   const float* b1 = s.b[1];
   const float* b2 = s.b[2];
   const size_t stride3 = s.stride3 * sizeof(float), stride1 = s.stride1 * sizeof(float);
-  const size_t xb = x * sizeof(float);
-  uintptr_t t;
   asm volatile(
       "cbz %[bias], 1f\n"
       "ldp q0, q1, [%[bias]]\n" XFEAT_MT_ROWS(XFEAT_MT_DUP) "b 2f\n"
@@ -185,12 +183,12 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
       "add %[b0], %[b0], %[stride1]\n add %[w], %[w], #32\n subs %[n1], %[n1], #1\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
       "b.ne 5b\n"
       "6:\n cbz %w[clamp], 7f\n"
-      "dup v0.4s, %w[lo]\n dup v1.4s, %w[hi]\n" XFEAT_MT_ROWS(XFEAT_MT_CLAMP)
+      "dup v0.4s, %w[lo]\n dup v1.4s, %w[hi]\n" XFEAT_MT_ROWS_DOWN(XFEAT_MT_CLAMP)
       "7:\n" XFEAT_MT_ROWS_DOWN(XFEAT_MT_STORE)
-      : [w] "+&r"(s.w), [b0] "+&r"(b0), [b1] "+&r"(b1), [b2] "+&r"(b2), [n3] "+&r"(s.n3), [n1] "+&r"(s.n1),
-        [t] "=&r"(t)
-      : [stride3] "r"(stride3), [stride1] "r"(stride1), [bias] "r"(bias), [c] "r"(c), [x] "r"(xb),
-        [clamp] "r"(static_cast<uint32_t>(clamp)), [lo] "r"(lo), [hi] "r"(hi)
+      : [w] "+&r"(s.w), [b0] "+&r"(b0), [b1] "+&r"(b1), [b2] "+&r"(b2), [n3] "+&r"(s.n3), [n1] "+&r"(s.n1)
+      : [stride3] "r"(stride3), [stride1] "r"(stride1), [bias] "r"(bias), [clamp] "r"(static_cast<uint32_t>(clamp)),
+        [lo] "r"(lo), [hi] "r"(hi), [c0] "r"(c[0] + x), [c1] "r"(c[1] + x), [c2] "r"(c[2] + x), [c3] "r"(c[3] + x),
+        [c4] "r"(c[4] + x), [c5] "r"(c[5] + x), [c6] "r"(c[6] + x), [c7] "r"(c[7] + x)
       : "cc", "memory", "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11", "v12", "v13",
         "v14", "v15", "v16", "v17", "v18", "v19", "v20", "v21", "v22", "v23", "v24", "v25", "v26", "v27", "v28",
         "v29", "v30", "v31");
@@ -198,7 +196,6 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
 #undef XFEAT_MT_ROWS_DOWN
 #undef XFEAT_MT_REGS
 #undef XFEAT_MT_DUP
-#undef XFEAT_MT_ROW_PTR
 #undef XFEAT_MT_LOAD
 #undef XFEAT_MT_STORE
 #undef XFEAT_MT_CLAMP
