@@ -155,11 +155,32 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
   "fmax v" #a0 ".4s, v" #a0 ".4s, v0.4s\n fmax v" #a1 ".4s, v" #a1 ".4s, v0.4s\n fmax v" #a2 ".4s, v" #a2 \
   ".4s, v0.4s\n fmin v" #a0 ".4s, v" #a0 ".4s, v1.4s\n fmin v" #a1 ".4s, v" #a1 ".4s, v1.4s\n fmin v" #a2 \
   ".4s, v" #a2 ".4s, v1.4s\n"
-#define XFEAT_MT_FMLA(j, a0, a1, a2, r, lane)                                                       \
-  "fmla v" #a0 ".4s, v2.4s, v" #r ".s[" #lane "]\n fmla v" #a1 ".4s, v3.4s, v" #r ".s[" #lane "]\n fmla v" #a2 \
-  ".4s, v4.4s, v" #r ".s[" #lane "]\n"
-#define XFEAT_MT_STEP(bp, wofs) \
-  "ld1 {v2.4s, v3.4s, v4.4s}, [%[" bp "]]\n ldp q0, q1, [%[w], #" wofs "]\n"
+// One step's fmla with weights in v<w0> (rows 0-3), v<w1> (rows 4-7) and inputs in v<x0..x2>
+// (columns 0-3, 4-7, 8-11): EARLY all but rows 4-7 of columns 8-11, which LATE does, so the next
+// step's loads can go between the two (only v<w1> and v<x2> are still to be read).
+#define XFEAT_MT_F(a, x, w, lane) "fmla v" #a ".4s, v" #x ".4s, v" #w ".s[" #lane "]\n"
+#define XFEAT_MT_F3(a0, a1, a2, w, lane, x0, x1, x2) \
+  XFEAT_MT_F(a0, x0, w, lane) XFEAT_MT_F(a1, x1, w, lane) XFEAT_MT_F(a2, x2, w, lane)
+#define XFEAT_MT_F2(a0, a1, w, lane, x0, x1) XFEAT_MT_F(a0, x0, w, lane) XFEAT_MT_F(a1, x1, w, lane)
+#define XFEAT_MT_EARLY(w0, w1, x0, x1, x2)                                                                 \
+  XFEAT_MT_F3(8, 9, 10, w0, 0, x0, x1, x2) XFEAT_MT_F3(11, 12, 13, w0, 1, x0, x1, x2)                       \
+  XFEAT_MT_F3(14, 15, 16, w0, 2, x0, x1, x2) XFEAT_MT_F3(17, 18, 19, w0, 3, x0, x1, x2)                     \
+  XFEAT_MT_F2(20, 21, w1, 0, x0, x1) XFEAT_MT_F2(23, 24, w1, 1, x0, x1) XFEAT_MT_F2(26, 27, w1, 2, x0, x1) \
+  XFEAT_MT_F2(29, 30, w1, 3, x0, x1)
+#define XFEAT_MT_LATE(w1, x2) \
+  XFEAT_MT_F(22, x2, w1, 0) XFEAT_MT_F(25, x2, w1, 1) XFEAT_MT_F(28, x2, w1, 2) XFEAT_MT_F(31, x2, w1, 3)
+// A step's loads: inputs (one ld1 of 3 registers) at pointer bp, then its pointer's add, weights
+// at w + wofs bytes.
+#define XFEAT_MT_LOADS(bp, stride, wofs, w0, w1, x0, x1, x2)                                                \
+  "ld1 {v" #x0 ".4s, v" #x1 ".4s, v" #x2 ".4s}, [%[" bp "]]\n ldp q" #w0 ", q" #w1 ", [%[w], #" #wofs "]\n" \
+  "add %[" bp "], %[" bp "], %[" stride "]\n"
+// The registers of the three steps of an iteration: each step's loads go to registers that the
+// previous step's LATE does not read.
+#define XFEAT_MT_A 3, 4, 0, 1, 2
+#define XFEAT_MT_B 0, 1, 5, 6, 7
+#define XFEAT_MT_C 0, 6, 3, 4, 5
+#define XFEAT_MT_EXPAND(M, ...) M(__VA_ARGS__)
+#define XFEAT_MT_W1X2(w0, w1, x0, x1, x2) w1, x2
   uint32_t lo, hi;  // the clamp bounds' bits, broadcast by dup from a general register
   static_assert(sizeof(float) == sizeof(uint32_t), "binary32");
   __builtin_memcpy(&lo, &out_min, sizeof lo);
@@ -172,15 +193,30 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
       "cbz %[bias], 1f\n"
       "ldp q0, q1, [%[bias]]\n" XFEAT_MT_ROWS(XFEAT_MT_DUP) "b 2f\n"
       "1:\n" XFEAT_MT_ROWS(XFEAT_MT_LOAD)
+      // Three steps an iteration, software-pipelined: each step's loads go between the previous
+      // step's EARLY and LATE; the last iteration (31) loads no next one.
       "2:\n cbz %[n3], 4f\n"
-      "3:\n" XFEAT_MT_STEP("b0", "0")
-      "add %[b0], %[b0], %[stride3]\n add %[w], %[w], #96\n subs %[n3], %[n3], #1\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
-      XFEAT_MT_STEP("b1", "-64") "add %[b1], %[b1], %[stride3]\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
-      XFEAT_MT_STEP("b2", "-32") "add %[b2], %[b2], %[stride3]\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
+      XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride3", 0, XFEAT_MT_A) "subs %[n3], %[n3], #1\n b.eq 31f\n"
+      "3:\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b1", "stride3", 32, XFEAT_MT_B)
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_A))
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_B) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b2", "stride3", 64, XFEAT_MT_C)
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_B))
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_C) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride3", 96, XFEAT_MT_A)
+      "add %[w], %[w], #96\n subs %[n3], %[n3], #1\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_C))
       "b.ne 3b\n"
+      "31:\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b1", "stride3", 32, XFEAT_MT_B)
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_A))
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_B) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b2", "stride3", 64, XFEAT_MT_C)
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_B))
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_C) XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_C))
+      "add %[w], %[w], #96\n"
+      // The last n1 steps, one an iteration.
       "4:\n cbz %[n1], 6f\n"
-      "5:\n" XFEAT_MT_STEP("b0", "0")
-      "add %[b0], %[b0], %[stride1]\n add %[w], %[w], #32\n subs %[n1], %[n1], #1\n" XFEAT_MT_ROWS(XFEAT_MT_FMLA)
+      "5:\n" XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride1", 0, XFEAT_MT_A) "add %[w], %[w], #32\n subs %[n1], %[n1], #1\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_A))
       "b.ne 5b\n"
       "6:\n cbz %w[clamp], 7f\n"
       "dup v0.4s, %w[lo]\n dup v1.4s, %w[hi]\n" XFEAT_MT_ROWS_DOWN(XFEAT_MT_CLAMP)
@@ -199,8 +235,17 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
 #undef XFEAT_MT_LOAD
 #undef XFEAT_MT_STORE
 #undef XFEAT_MT_CLAMP
-#undef XFEAT_MT_FMLA
-#undef XFEAT_MT_STEP
+#undef XFEAT_MT_F
+#undef XFEAT_MT_F3
+#undef XFEAT_MT_F2
+#undef XFEAT_MT_EARLY
+#undef XFEAT_MT_LATE
+#undef XFEAT_MT_LOADS
+#undef XFEAT_MT_A
+#undef XFEAT_MT_B
+#undef XFEAT_MT_C
+#undef XFEAT_MT_EXPAND
+#undef XFEAT_MT_W1X2
 }
 
 // k >= 1 consecutive steps from w and b (inputs b_stride floats apart) as main_tile_8x12's steps:
