@@ -121,11 +121,13 @@ struct Tile {
 // Winograd GEMM, all 8 output channels x 12 columns) in one asm statement, its 24 accumulators in
 // v8-v31 (row j in v8+3j .. v10+3j) from the start to the store, so GCC moves none of them. Why
 // asm: GCC interleaves the loads with the fmla, and in the A53's in-order write-back anything that
-// follows an fmla waits for it; here each step's loads come first (the 12 inputs with one ld1 of 3
-// registers, then the 8 weights) and its pointer's add (the weights' add and the loop count go
-// with the first step's), then its 24 fmla: the same fmla per accumulator in the same order as
-// Tile::fma, so the results are bit-identical. Three steps per iteration (84 instructions: one
-// QEMU translation block). The row pointers are operands, so the stores wait for no address load.
+// follows an fmla waits for it. Here a step's loads (the 12 inputs with one ld1 of 3 registers,
+// the 8 weights with one ldp) and its pointer's add are grouped and go before the previous step's
+// last 4 fmla (software pipelining: those read 2 of the step's registers), so their wait overlaps
+// independent fmla. The fmla per accumulator and their order are those of Tile::fma, so the
+// results are bit-identical. Three steps per iteration, 84 instructions (one QEMU translation
+// block): 102 cycles per 72 fmla in llvm-mca's A53 model, 117-124 with GCC's loops. The row
+// pointers are operands, so the stores wait for no address load.
 // Steps: first n3 iterations of three, step t at b[t] (all three advancing stride3 floats), then
 // n1 single steps at b[0] (advancing stride1); the weight columns are 8 floats apart from w.
 // Start: from bias (8 floats, every column of row j at bias[j]) or, with bias == nullptr, from
@@ -138,8 +140,8 @@ struct MainTileSteps {
   size_t stride1, n1;
 };
 
-inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kTileRows], size_t x, bool clamp,
-                           float out_min, float out_max) {
+XFEAT_NEON_INLINE inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kTileRows],
+                                             size_t x, bool clamp, float out_min, float out_max) {
 #define XFEAT_MT_ROWS(M) \
   M(0, 8, 9, 10, 0, 0) M(1, 11, 12, 13, 0, 1) M(2, 14, 15, 16, 0, 2) M(3, 17, 18, 19, 0, 3) \
   M(4, 20, 21, 22, 1, 0) M(5, 23, 24, 25, 1, 1) M(6, 26, 27, 28, 1, 2) M(7, 29, 30, 31, 1, 3)
@@ -147,8 +149,9 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
   M(7, 29, 30, 31, 1, 3) M(6, 26, 27, 28, 1, 2) M(5, 23, 24, 25, 1, 1) M(4, 20, 21, 22, 1, 0) \
   M(3, 17, 18, 19, 0, 3) M(2, 14, 15, 16, 0, 2) M(1, 11, 12, 13, 0, 1) M(0, 8, 9, 10, 0, 0)
 #define XFEAT_MT_REGS(a0, a1, a2) "{v" #a0 ".4s, v" #a1 ".4s, v" #a2 ".4s}"
-#define XFEAT_MT_DUP(j, a0, a1, a2, r, lane) \
-  "dup v" #a0 ".4s, v" #r ".s[" #lane "]\n dup v" #a1 ".4s, v" #r ".s[" #lane "]\n dup v" #a2 ".4s, v" #r ".s[" #lane "]\n"
+#define XFEAT_MT_DUP(j, a0, a1, a2, r, lane)                                      \
+  "dup v" #a0 ".4s, v" #r ".s[" #lane "]\n dup v" #a1 ".4s, v" #r ".s[" #lane "]\n" \
+  "dup v" #a2 ".4s, v" #r ".s[" #lane "]\n"
 #define XFEAT_MT_LOAD(j, a0, a1, a2, r, lane) "ld1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[c" #j "]]\n"
 #define XFEAT_MT_STORE(j, a0, a1, a2, r, lane) "st1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[c" #j "]]\n"
 #define XFEAT_MT_CLAMP(j, a0, a1, a2, r, lane)                                                      \
@@ -167,7 +170,7 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
   XFEAT_MT_F3(14, 15, 16, w0, 2, x0, x1, x2) XFEAT_MT_F3(17, 18, 19, w0, 3, x0, x1, x2)                     \
   XFEAT_MT_F2(20, 21, w1, 0, x0, x1) XFEAT_MT_F2(23, 24, w1, 1, x0, x1) XFEAT_MT_F2(26, 27, w1, 2, x0, x1) \
   XFEAT_MT_F2(29, 30, w1, 3, x0, x1)
-#define XFEAT_MT_LATE(w1, x2) \
+#define XFEAT_MT_LATE(w0, w1, x0, x1, x2) \
   XFEAT_MT_F(22, x2, w1, 0) XFEAT_MT_F(25, x2, w1, 1) XFEAT_MT_F(28, x2, w1, 2) XFEAT_MT_F(31, x2, w1, 3)
 // A step's loads: inputs (one ld1 of 3 registers) at pointer bp, then its pointer's add, weights
 // at w + wofs bytes.
@@ -180,7 +183,6 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
 #define XFEAT_MT_B 0, 1, 5, 6, 7
 #define XFEAT_MT_C 0, 6, 3, 4, 5
 #define XFEAT_MT_EXPAND(M, ...) M(__VA_ARGS__)
-#define XFEAT_MT_W1X2(w0, w1, x0, x1, x2) w1, x2
   uint32_t lo, hi;  // the clamp bounds' bits, broadcast by dup from a general register
   static_assert(sizeof(float) == sizeof(uint32_t), "binary32");
   __builtin_memcpy(&lo, &out_min, sizeof lo);
@@ -199,24 +201,25 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
       XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride3", 0, XFEAT_MT_A) "subs %[n3], %[n3], #1\n b.eq 31f\n"
       "3:\n"
       XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b1", "stride3", 32, XFEAT_MT_B)
-      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_A))
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_A)
       XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_B) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b2", "stride3", 64, XFEAT_MT_C)
-      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_B))
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_B)
       XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_C) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride3", 96, XFEAT_MT_A)
       "add %[w], %[w], #96\n subs %[n3], %[n3], #1\n"
-      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_C))
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_C)
       "b.ne 3b\n"
       "31:\n"
       XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b1", "stride3", 32, XFEAT_MT_B)
-      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_A))
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_A)
       XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_B) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b2", "stride3", 64, XFEAT_MT_C)
-      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_B))
-      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_C) XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_C))
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_B)
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_C) XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_C)
       "add %[w], %[w], #96\n"
       // The last n1 steps, one an iteration.
       "4:\n cbz %[n1], 6f\n"
-      "5:\n" XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride1", 0, XFEAT_MT_A) "add %[w], %[w], #32\n subs %[n1], %[n1], #1\n"
-      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_EXPAND(XFEAT_MT_W1X2, XFEAT_MT_A))
+      "5:\n" XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride1", 0, XFEAT_MT_A)
+      "add %[w], %[w], #32\n subs %[n1], %[n1], #1\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_A)
       "b.ne 5b\n"
       "6:\n cbz %w[clamp], 7f\n"
       "dup v0.4s, %w[lo]\n dup v1.4s, %w[hi]\n" XFEAT_MT_ROWS_DOWN(XFEAT_MT_CLAMP)
@@ -245,7 +248,6 @@ inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kT
 #undef XFEAT_MT_B
 #undef XFEAT_MT_C
 #undef XFEAT_MT_EXPAND
-#undef XFEAT_MT_W1X2
 }
 
 // k >= 1 consecutive steps from w and b (inputs b_stride floats apart) as main_tile_8x12's steps:
