@@ -129,8 +129,10 @@ void transform_input(int in_c, int h, int w, const float* in, const TileBlock& b
 }
 
 // M[p][8][12] = sum over ic of U[p][ic][8] x V[p][ic][NR] for the 8 output channels at `u`.
+// Not inlined: the asm tile clobbers every vector register, and inlined beside the transforms it
+// changes their register allocation (transform_output's loop: 26 instructions instead of 23).
 template <int NR>
-void multiply(int in_c, const float* u, const float* v, float* m) {
+__attribute__((noinline)) void multiply(int in_c, const float* u, const float* v, float* m) {
   static const float kZero[kBlockChannels] = {};
   for (int p = 0; p < kPositions; ++p) {
     const float* up = u + static_cast<size_t>(p) * in_c * kBlockChannels;
