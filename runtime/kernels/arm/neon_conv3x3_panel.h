@@ -9,8 +9,8 @@
 // Panel: `rows` packed input rows, `span` floats apart, one per (input channel, kernel row) in
 // ascending order (ic, then ky). For a tile at segment column x, tap kx of a row is the contiguous
 // floats at row + x + offset[kx], offset = {0, off1, off2}; padding is zeros in the panel, so the
-// hot loop has no border test. Per row: 3 weight loads (8 floats), 9 input loads (4 floats) and 72
-// fmla by lane, 86 instructions with GCC 12 (-fno-schedule-insns).
+// hot loop has no border test. Per row: 3 weight loads (8 floats), 3 input loads (12 floats) and 72
+// fmla by lane, 84 instructions in the 8x12 tile (main_tile_8x12).
 // Weights: kOutputBlocked8, already offset to the panel's first input channel; the rows of one
 // block are `block_stride` floats apart in the weight array ([ic][ky][kx][8] runs contiguously).
 #pragma once
@@ -78,10 +78,9 @@ inline void conv3x3_tile_body(const PanelTiles& p, const float* w_block, const f
   t.store(c, 0);
 }
 
-// The 8-row tiles, never inlined: inlined into the block loop, the 8x12 tile's loop gets 4 vector
-// moves (91 instructions per 72 fmla instead of 87). Flattened: the body is inlined here whatever
-// its size.
-// The 8x12 tile is main_tile_8x12 (neon_tile.h), a panel row (its 3 taps) per loop iteration.
+// The 8-row tiles, never inlined (inlined into the block loop, GCC's 8x12 tile loop got 4 vector
+// moves). Flattened: the body is inlined here whatever its size. The 8x12 tile is main_tile_8x12
+// (neon_tile.h, inline asm), a panel row (its 3 taps) per loop iteration.
 template <int NR>
 __attribute__((noinline, flatten)) void conv3x3_tile_8rows(const PanelTiles& p, const float* w_block,
                                                            const float* bias, float* const c[kTileRows], int x) {
