@@ -9,8 +9,8 @@
 // Panel: `rows` packed input rows, `span` floats apart, one per (input channel, kernel row) in
 // ascending order (ic, then ky). For a tile at segment column x, tap kx of a row is the contiguous
 // floats at row + x + offset[kx], offset = {0, off1, off2}; padding is zeros in the panel, so the
-// hot loop has no border test. Per row: 3 weight loads (8 floats), 9 input loads (4 floats) and 72
-// fmla by lane, 86 instructions with GCC 12 (-fno-schedule-insns).
+// hot loop has no border test. Per row: 3 weight loads (8 floats), 3 input loads (12 floats) and 72
+// fmla by lane, 84 instructions in the 8x12 tile (main_tile_8x12).
 // Weights: kOutputBlocked8, already offset to the panel's first input channel; the rows of one
 // block are `block_stride` floats apart in the weight array ([ic][ky][kx][8] runs contiguously).
 #pragma once
@@ -78,13 +78,19 @@ inline void conv3x3_tile_body(const PanelTiles& p, const float* w_block, const f
   t.store(c, 0);
 }
 
-// The 8-row tiles, never inlined: inlined into the block loop, the 8x12 tile's loop gets 4 vector
-// moves (91 instructions per 72 fmla instead of 87). Flattened: the body is inlined here whatever
-// its size.
+// The 8-row tiles, never inlined (inlined into the block loop, GCC's 8x12 tile loop got 4 vector
+// moves). Flattened: the body is inlined here whatever its size. The 8x12 tile is main_tile_8x12
+// (neon_tile.h, inline asm), a panel row (its 3 taps) per loop iteration.
 template <int NR>
 __attribute__((noinline, flatten)) void conv3x3_tile_8rows(const PanelTiles& p, const float* w_block,
                                                            const float* bias, float* const c[kTileRows], int x) {
-  conv3x3_tile_body<kTileRows, NR>(p, w_block, bias, c, x);
+  if constexpr (NR == kMainTileCols) {
+    const float* x0 = p.panel + x;
+    main_tile_8x12(MainTileSteps{w_block, {x0, x0 + p.off1, x0 + p.off2}, p.span, static_cast<size_t>(p.rows), 0, 0},
+                   p.first ? bias : nullptr, c, 0, p.last, p.out_min, p.out_max);
+  } else {
+    conv3x3_tile_body<kTileRows, NR>(p, w_block, bias, c, x);
+  }
 }
 
 // The MR x NR tile: 8-row tiles out of line, 4-row ones left to GCC, which inlines them (GCC 12

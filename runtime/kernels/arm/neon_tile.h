@@ -7,6 +7,7 @@
 #include <arm_neon.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <utility>
 
@@ -115,5 +116,145 @@ struct Tile {
     });
   }
 };
+
+// The 8 x 12 main tile of the three convolution kernels (f32_conv1x1, f32_conv3x3 s1/s2 and the
+// Winograd GEMM, all 8 output channels x 12 columns) in one asm statement, its 24 accumulators in
+// v8-v31 (row j in v8+3j .. v10+3j) from the start to the store, so GCC moves none of them. Why
+// asm: GCC interleaves the loads with the fmla, and in the A53's in-order write-back anything that
+// follows an fmla waits for it. Here a step's loads (the 12 inputs with one ld1 of 3 registers,
+// the 8 weights with one ldp) and its pointer's add are grouped and go before the previous step's
+// last 4 fmla (software pipelining: those read 2 of the step's registers), so their wait overlaps
+// independent fmla. The fmla per accumulator and their order are those of Tile::fma, so the
+// results are bit-identical. Three steps per iteration, 84 instructions (one QEMU translation
+// block): 102 cycles per 72 fmla in llvm-mca's A53 model, 117-124 with GCC's loops. The row
+// pointers are operands, so the stores wait for no address load.
+// Steps: first n3 iterations of three, step t at b[t] (all three advancing stride3 floats), then
+// n1 single steps at b[0] (advancing stride1); the weight columns are 8 floats apart from w.
+// Start: from bias (8 floats, every column of row j at bias[j]) or, with bias == nullptr, from
+// c[j] + x (a later chunk's partial sums). End: clamped to [out_min, out_max] if clamp, row j
+// stored to c[j] + x in descending order (aliased rows, tile_row_ptr).
+struct MainTileSteps {
+  const float* w;
+  const float* b[3];
+  size_t stride3, n3;
+  size_t stride1, n1;
+};
+
+XFEAT_NEON_INLINE inline void main_tile_8x12(MainTileSteps s, const float* bias, float* const c[kTileRows],
+                                             size_t x, bool clamp, float out_min, float out_max) {
+#define XFEAT_MT_ROWS(M) \
+  M(0, 8, 9, 10, 0, 0) M(1, 11, 12, 13, 0, 1) M(2, 14, 15, 16, 0, 2) M(3, 17, 18, 19, 0, 3) \
+  M(4, 20, 21, 22, 1, 0) M(5, 23, 24, 25, 1, 1) M(6, 26, 27, 28, 1, 2) M(7, 29, 30, 31, 1, 3)
+#define XFEAT_MT_ROWS_DOWN(M) \
+  M(7, 29, 30, 31, 1, 3) M(6, 26, 27, 28, 1, 2) M(5, 23, 24, 25, 1, 1) M(4, 20, 21, 22, 1, 0) \
+  M(3, 17, 18, 19, 0, 3) M(2, 14, 15, 16, 0, 2) M(1, 11, 12, 13, 0, 1) M(0, 8, 9, 10, 0, 0)
+#define XFEAT_MT_REGS(a0, a1, a2) "{v" #a0 ".4s, v" #a1 ".4s, v" #a2 ".4s}"
+#define XFEAT_MT_DUP(j, a0, a1, a2, r, lane)                                      \
+  "dup v" #a0 ".4s, v" #r ".s[" #lane "]\n dup v" #a1 ".4s, v" #r ".s[" #lane "]\n" \
+  "dup v" #a2 ".4s, v" #r ".s[" #lane "]\n"
+#define XFEAT_MT_LOAD(j, a0, a1, a2, r, lane) "ld1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[c" #j "]]\n"
+#define XFEAT_MT_STORE(j, a0, a1, a2, r, lane) "st1 " XFEAT_MT_REGS(a0, a1, a2) ", [%[c" #j "]]\n"
+#define XFEAT_MT_CLAMP(j, a0, a1, a2, r, lane)                                                      \
+  "fmax v" #a0 ".4s, v" #a0 ".4s, v0.4s\n fmax v" #a1 ".4s, v" #a1 ".4s, v0.4s\n fmax v" #a2 ".4s, v" #a2 \
+  ".4s, v0.4s\n fmin v" #a0 ".4s, v" #a0 ".4s, v1.4s\n fmin v" #a1 ".4s, v" #a1 ".4s, v1.4s\n fmin v" #a2 \
+  ".4s, v" #a2 ".4s, v1.4s\n"
+// One step's fmla with weights in v<w0> (rows 0-3), v<w1> (rows 4-7) and inputs in v<x0..x2>
+// (columns 0-3, 4-7, 8-11): EARLY all but rows 4-7 of columns 8-11, which LATE does, so the next
+// step's loads can go between the two (only v<w1> and v<x2> are still to be read).
+#define XFEAT_MT_F(a, x, w, lane) "fmla v" #a ".4s, v" #x ".4s, v" #w ".s[" #lane "]\n"
+#define XFEAT_MT_F3(a0, a1, a2, w, lane, x0, x1, x2) \
+  XFEAT_MT_F(a0, x0, w, lane) XFEAT_MT_F(a1, x1, w, lane) XFEAT_MT_F(a2, x2, w, lane)
+#define XFEAT_MT_F2(a0, a1, w, lane, x0, x1) XFEAT_MT_F(a0, x0, w, lane) XFEAT_MT_F(a1, x1, w, lane)
+#define XFEAT_MT_EARLY(w0, w1, x0, x1, x2)                                                                 \
+  XFEAT_MT_F3(8, 9, 10, w0, 0, x0, x1, x2) XFEAT_MT_F3(11, 12, 13, w0, 1, x0, x1, x2)                       \
+  XFEAT_MT_F3(14, 15, 16, w0, 2, x0, x1, x2) XFEAT_MT_F3(17, 18, 19, w0, 3, x0, x1, x2)                     \
+  XFEAT_MT_F2(20, 21, w1, 0, x0, x1) XFEAT_MT_F2(23, 24, w1, 1, x0, x1) XFEAT_MT_F2(26, 27, w1, 2, x0, x1) \
+  XFEAT_MT_F2(29, 30, w1, 3, x0, x1)
+#define XFEAT_MT_LATE(w0, w1, x0, x1, x2) \
+  XFEAT_MT_F(22, x2, w1, 0) XFEAT_MT_F(25, x2, w1, 1) XFEAT_MT_F(28, x2, w1, 2) XFEAT_MT_F(31, x2, w1, 3)
+// A step's loads: inputs (one ld1 of 3 registers) at pointer bp, then its pointer's add, weights
+// at w + wofs bytes.
+#define XFEAT_MT_LOADS(bp, stride, wofs, w0, w1, x0, x1, x2)                                                \
+  "ld1 {v" #x0 ".4s, v" #x1 ".4s, v" #x2 ".4s}, [%[" bp "]]\n ldp q" #w0 ", q" #w1 ", [%[w], #" #wofs "]\n" \
+  "add %[" bp "], %[" bp "], %[" stride "]\n"
+// The registers of the three steps of an iteration: each step's loads go to registers that the
+// previous step's LATE does not read.
+#define XFEAT_MT_A 3, 4, 0, 1, 2
+#define XFEAT_MT_B 0, 1, 5, 6, 7
+#define XFEAT_MT_C 0, 6, 3, 4, 5
+#define XFEAT_MT_EXPAND(M, ...) M(__VA_ARGS__)
+  uint32_t lo, hi;  // the clamp bounds' bits, broadcast by dup from a general register
+  static_assert(sizeof(float) == sizeof(uint32_t), "binary32");
+  __builtin_memcpy(&lo, &out_min, sizeof lo);
+  __builtin_memcpy(&hi, &out_max, sizeof hi);
+  const float* b0 = s.b[0];
+  const float* b1 = s.b[1];
+  const float* b2 = s.b[2];
+  const size_t stride3 = s.stride3 * sizeof(float), stride1 = s.stride1 * sizeof(float);
+  asm volatile(
+      "cbz %[bias], 1f\n"
+      "ldp q0, q1, [%[bias]]\n" XFEAT_MT_ROWS(XFEAT_MT_DUP) "b 2f\n"
+      "1:\n" XFEAT_MT_ROWS(XFEAT_MT_LOAD)
+      // Three steps an iteration, software-pipelined: each step's loads go between the previous
+      // step's EARLY and LATE; the last iteration (31) loads no next one.
+      "2:\n cbz %[n3], 4f\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride3", 0, XFEAT_MT_A) "subs %[n3], %[n3], #1\n b.eq 31f\n"
+      "3:\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b1", "stride3", 32, XFEAT_MT_B)
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_A)
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_B) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b2", "stride3", 64, XFEAT_MT_C)
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_B)
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_C) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride3", 96, XFEAT_MT_A)
+      "add %[w], %[w], #96\n subs %[n3], %[n3], #1\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_C)
+      "b.ne 3b\n"
+      "31:\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b1", "stride3", 32, XFEAT_MT_B)
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_A)
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_B) XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b2", "stride3", 64, XFEAT_MT_C)
+      XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_B)
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_C) XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_C)
+      "add %[w], %[w], #96\n"
+      // The last n1 steps, one an iteration.
+      "4:\n cbz %[n1], 6f\n"
+      "5:\n" XFEAT_MT_EXPAND(XFEAT_MT_LOADS, "b0", "stride1", 0, XFEAT_MT_A)
+      "add %[w], %[w], #32\n subs %[n1], %[n1], #1\n"
+      XFEAT_MT_EXPAND(XFEAT_MT_EARLY, XFEAT_MT_A) XFEAT_MT_EXPAND(XFEAT_MT_LATE, XFEAT_MT_A)
+      "b.ne 5b\n"
+      "6:\n cbz %w[clamp], 7f\n"
+      "dup v0.4s, %w[lo]\n dup v1.4s, %w[hi]\n" XFEAT_MT_ROWS_DOWN(XFEAT_MT_CLAMP)
+      "7:\n" XFEAT_MT_ROWS_DOWN(XFEAT_MT_STORE)
+      : [w] "+&r"(s.w), [b0] "+&r"(b0), [b1] "+&r"(b1), [b2] "+&r"(b2), [n3] "+&r"(s.n3), [n1] "+&r"(s.n1)
+      : [stride3] "r"(stride3), [stride1] "r"(stride1), [bias] "r"(bias), [clamp] "r"(static_cast<uint32_t>(clamp)),
+        [lo] "r"(lo), [hi] "r"(hi), [c0] "r"(c[0] + x), [c1] "r"(c[1] + x), [c2] "r"(c[2] + x), [c3] "r"(c[3] + x),
+        [c4] "r"(c[4] + x), [c5] "r"(c[5] + x), [c6] "r"(c[6] + x), [c7] "r"(c[7] + x)
+      : "cc", "memory", "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11", "v12", "v13",
+        "v14", "v15", "v16", "v17", "v18", "v19", "v20", "v21", "v22", "v23", "v24", "v25", "v26", "v27", "v28",
+        "v29", "v30", "v31");
+#undef XFEAT_MT_ROWS
+#undef XFEAT_MT_ROWS_DOWN
+#undef XFEAT_MT_REGS
+#undef XFEAT_MT_DUP
+#undef XFEAT_MT_LOAD
+#undef XFEAT_MT_STORE
+#undef XFEAT_MT_CLAMP
+#undef XFEAT_MT_F
+#undef XFEAT_MT_F3
+#undef XFEAT_MT_F2
+#undef XFEAT_MT_EARLY
+#undef XFEAT_MT_LATE
+#undef XFEAT_MT_LOADS
+#undef XFEAT_MT_A
+#undef XFEAT_MT_B
+#undef XFEAT_MT_C
+#undef XFEAT_MT_EXPAND
+}
+
+// k >= 1 consecutive steps from w and b (inputs b_stride floats apart) as main_tile_8x12's steps:
+// three per iteration, then the last k % 3.
+inline MainTileSteps consecutive_steps(const float* w, const float* b, size_t b_stride, int k) {
+  const size_t n3 = static_cast<size_t>(k / 3);
+  return MainTileSteps{w, {b, b + b_stride, b + 2 * b_stride}, 3 * b_stride, n3, b_stride, static_cast<size_t>(k % 3)};
+}
 
 }  // namespace xfeat::kernels::neon
