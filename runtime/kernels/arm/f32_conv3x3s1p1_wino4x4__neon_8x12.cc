@@ -16,8 +16,8 @@
 //     copy of their rows, and V = B^T (d B) goes to scratch as V[36][in_c][12] (in assembly, two
 //     groups of 4 tiles at a time);
 //  2. per block of 8 output channels and each of the 36 positions, the GEMM M = U V over the input
-//     channels in an 8 x 12 register tile (neon_tile.h: one 8-float weight column, three 4-float V
-//     loads, 24 fmla by lane per channel), stored as M[36][8][12];
+//     channels in an 8 x 12 register tile (neon_tile.h, main_tile_8x12: per channel one 8-float
+//     weight column, one 12-float V load, 24 fmla by lane), stored as M[36][8][12];
 //  3. output transform Y = A^T (M A) per output channel (two at a time), 4 tiles per vector, +
 //     bias, clamp; a 4x4 transpose turns it into each tile's 4 columns, stored where the image
 //     has them.
