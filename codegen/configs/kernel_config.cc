@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "runtime/kernels/winograd_f4x4_3x3.h"
+#include "runtime/kernels/x86/kernels_avx512.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -35,6 +36,7 @@ bool winograd_serves(const LayerChannels& layer) {
   return layer.in_c >= kWinogradMinChannels && layer.out_c >= kWinogradMinChannels;
 }
 size_t winograd_scratch(const LayerChannels& layer) { return kernels::winograd::scratch_floats(layer.in_c); }
+size_t winograd_scratch_avx512(const LayerChannels& layer) { return kernels::wino4x4_avx512_scratch_floats(layer.in_c); }
 
 }  // namespace
 
@@ -64,6 +66,7 @@ const KernelConfig kKernelConfigs[] = {
     // op                           isa           function                                layout                          mr  nr  split                        grain              header
     {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1_wino4x4__neon_8x12", WeightLayout::kWinograd4x4Blocked8, 8, 12, SplitRule::kOutChannelsOrTilesPerScratchSlot, kConvChannelGrain, kNeonHeader, winograd_serves, winograd_scratch},
     {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
+    {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1_wino4x4__avx512f_16x16", WeightLayout::kWinograd4x4Blocked8, 16, 16, SplitRule::kOutChannelsOrTilesPerScratchSlot, kConvChannelGrain, kAvx512Header, winograd_serves, winograd_scratch_avx512},
     {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
     {OpKind::kConv3x3s1, Isa::kGeneric, "f32_conv3x3s1p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
 

@@ -2,7 +2,8 @@
 // (double) direct convolution, within the stated bound
 //   |wino - exact| <= kWinogradErrorFactor * FLT_EPSILON * sqrt(9 in_c + 1) * (|bias| + sum |w| * max|x|),
 // max|x| over the output's 6x6 input tile: the generic kernel (the specification) on every target,
-// and on aarch64 the NEON kernel too. Every tile tail (h, w mod 4), partial output-channel blocks,
+// on aarch64 the NEON kernel too, on x86-64 with AVX-512F the AVX-512 kernel, which is also within
+// its stated tolerance of the generic kernel (kernels_avx512.h). Every tile tail (h, w mod 4), partial output-channel blocks,
 // tile blocks past 12 and the tile rows that split them, clamps, XFeat's Winograd layers at their
 // real shapes, and bit-identical results for any split into output-channel or tile ranges (the
 // threads').
@@ -23,6 +24,9 @@
 #include "tests/kernels/naive_reference.h"
 #if defined(__aarch64__)
 #include "runtime/kernels/arm/kernels_neon.h"
+#elif defined(__x86_64__)
+#include "runtime/kernels/isa_support.h"
+#include "runtime/kernels/x86/kernels_avx512.h"
 #endif
 
 namespace xfeat::kernels {
@@ -35,12 +39,20 @@ using WinoFn = void (*)(int, int, int, const float*, int, const float*, const fl
 struct WinoKernel {
   const char* name;
   WinoFn fn;
+  size_t (*scratch_floats)(int in_c);
+  // > 0: also checked against the generic kernel, |err| <= generic_factor * FLT_EPSILON * sqrt(K) * magnitude.
+  float generic_factor = 0.0f;
 };
 
 std::vector<WinoKernel> wino_kernels() {
-  std::vector<WinoKernel> k = {{"f32_conv3x3s1p1_wino4x4__generic", f32_conv3x3s1p1_wino4x4__generic}};
+  std::vector<WinoKernel> k = {
+      {"f32_conv3x3s1p1_wino4x4__generic", f32_conv3x3s1p1_wino4x4__generic, winograd::scratch_floats}};
 #if defined(__aarch64__)
-  k.push_back({"f32_conv3x3s1p1_wino4x4__neon_8x12", f32_conv3x3s1p1_wino4x4__neon_8x12});
+  k.push_back({"f32_conv3x3s1p1_wino4x4__neon_8x12", f32_conv3x3s1p1_wino4x4__neon_8x12, winograd::scratch_floats});
+#elif defined(__x86_64__)
+  if (cpu_runs_isa("avx512"))
+    k.push_back({"f32_conv3x3s1p1_wino4x4__avx512f_16x16", f32_conv3x3s1p1_wino4x4__avx512f_16x16,
+                 wino4x4_avx512_scratch_floats, winograd::kWinogradErrorFactor});
 #endif
   return k;
 }
@@ -117,7 +129,7 @@ class TileMagnitude {
 // Runs `kernel` on output channels [0, out_c) in one call, or in calls of `range` channels (a
 // multiple of 8) with offset weights, bias and output, as the generated graph splits it.
 void run(const WinoKernel& kernel, const Case& c, const Data& d, int range, float* out) {
-  std::vector<float> scratch(winograd::scratch_floats(c.in_c), NAN);
+  std::vector<float> scratch(kernel.scratch_floats(c.in_c), NAN);
   const size_t plane = static_cast<size_t>(c.h) * c.w;
   const int tiles = winograd::tile_count(c.h, c.w);
   for (int b = 0; b < c.out_c; b += range) {
@@ -129,14 +141,15 @@ void run(const WinoKernel& kernel, const Case& c, const Data& d, int range, floa
 
 // The same in calls of `range` tiles, every output channel, as the generated graph's tile split.
 void run_tiles(const WinoKernel& kernel, const Case& c, const Data& d, int range, float* out) {
-  std::vector<float> scratch(winograd::scratch_floats(c.in_c), NAN);
+  std::vector<float> scratch(kernel.scratch_floats(c.in_c), NAN);
   const int tiles = winograd::tile_count(c.h, c.w);
   for (int b = 0; b < tiles; b += range)
     kernel.fn(c.in_c, c.h, c.w, d.in.data(), c.out_c, d.packed.data(), d.packed_bias.data(), out, c.out_min,
               c.out_max, b, std::min(tiles, b + range), scratch.data());
 }
 
-double g_worst_ratio = 0.0;  // the largest |error| / bound seen, printed at the end
+double g_worst_ratio = 0.0;          // the largest |error| / bound seen, printed at the end
+double g_worst_generic_ratio = 0.0;  // the same against the generic kernel, / FLT_EPSILON sqrt(K) magnitude
 
 void check(const WinoKernel& kernel, const Case& c) {
   SCOPED_TRACE(std::string(kernel.name) + " " + c.text());
@@ -158,6 +171,20 @@ void check(const WinoKernel& kernel, const Case& c) {
         g_worst_ratio = std::max(g_worst_ratio, err / bound);
         ASSERT_LE(err, bound) << "at oc=" << oc << " y=" << y << " x=" << x;
       }
+  if (kernel.generic_factor > 0.0f) {
+    std::vector<float> generic(n);
+    run(wino_kernels()[0], c, d, c.out_c, generic.data());
+    const double unit = FLT_EPSILON * std::sqrt(9.0 * c.in_c + 1);
+    for (int oc = 0; oc < c.out_c; ++oc)
+      for (int y = 0; y < c.h; ++y)
+        for (int x = 0; x < c.w; ++x) {
+          const size_t i = (static_cast<size_t>(oc) * c.h + y) * c.w + x;
+          const double mag = unit * tile_magnitude(oc, y, x);
+          const double err = std::abs(static_cast<double>(out.data()[i]) - generic[i]);
+          g_worst_generic_ratio = std::max(g_worst_generic_ratio, err / mag);
+          ASSERT_LE(err, kernel.generic_factor * mag) << "vs generic at oc=" << oc << " y=" << y << " x=" << x;
+        }
+  }
   // Ranges of 8 and 16 output channels (the threads' split) give the same bits.
   for (int range : {8, 16}) {
     if (range >= c.out_c) continue;
@@ -165,9 +192,9 @@ void check(const WinoKernel& kernel, const Case& c) {
     run(kernel, c, d, range, split.data());
     for (size_t i = 0; i < n; ++i) ASSERT_EQ(split[i], out.data()[i]) << "range " << range << " at " << i;
   }
-  // Ranges of tiles too: single tiles, one GEMM width, ranges ending inside a 12-tile block, and
-  // past one, whether or not they end on a row of tiles.
-  for (int range : {1, 4, 5, 13, 28}) {
+  // Ranges of tiles too: single tiles, one GEMM width, ranges ending inside a 12- or 16-tile
+  // block, and past one, whether or not they end on a row of tiles.
+  for (int range : {1, 4, 5, 13, 17, 28, 36}) {
     if (range >= winograd::tile_count(c.h, c.w)) continue;
     GuardedBuffer split(n, testing::kOutputGuard);
     run_tiles(kernel, c, d, range, split.data());
@@ -212,6 +239,7 @@ TEST(Winograd, XFeatLayerShapes) {
     }
   std::printf("largest error / bound: %.3f (kWinogradErrorFactor %g)\n", g_worst_ratio,
               static_cast<double>(winograd::kWinogradErrorFactor));
+  std::printf("largest |simd - generic| / (FLT_EPSILON sqrt(K) magnitude): %.3f\n", g_worst_generic_ratio);
 }
 
 }  // namespace

@@ -15,6 +15,8 @@
 //   |avx512 - generic| <= 4 * FLT_EPSILON * sqrt(K) * (|bias| + sum |w * x|),  K = in_c * k * k + 1.
 #pragma once
 
+#include <cstddef>
+
 namespace xfeat::kernels {
 
 // 3x3 convolution, zero padding 1, bias and clamp fused: 8 output channels x 32 pixels per tile.
@@ -33,5 +35,21 @@ void f32_conv3x3s2p1__avx512f_8x32(int in_c, int h, int w, const float* in, int 
 void f32_conv1x1__avx512f_8x32(int in_c, int pixels, const float* in, int out_c, const float* weights,
                                const float* bias, float* out, float out_min, float out_max, int pixel_begin,
                                int pixel_end);
+
+// 3x3 convolution, stride 1, zero padding 1, bias and clamp fused, by Winograd F(4x4, 3x3)
+// (winograd_f4x4_3x3.h), the arguments of f32_conv3x3s1p1_wino4x4__generic: GEMM tile 16 output
+// channels x 16 tiles (one tile per lane), tiles [tile_begin, tile_end) only. Its scratch holds
+// V[36][in_c][16] and M[36][16][16] (wider than winograd::scratch_floats's 12-tile blocks).
+// Tolerance: within the Winograd bound of the exact convolution (winograd_f4x4_3x3.h), and within
+// that same bound of the generic Winograd kernel (3.5 / 8 of it measured: the transforms amplify
+// every rounding difference, FMA's single roundings in the GEMM and in the transforms GCC fuses).
+constexpr int kWino4x4Avx512BlockTiles = 16;
+constexpr int kWino4x4Avx512GemmChannels = 16;
+constexpr size_t wino4x4_avx512_scratch_floats(int in_c) {
+  return static_cast<size_t>(36) * kWino4x4Avx512BlockTiles * (static_cast<size_t>(in_c) + kWino4x4Avx512GemmChannels);
+}
+void f32_conv3x3s1p1_wino4x4__avx512f_16x16(int in_c, int h, int w, const float* in, int out_c, const float* weights,
+                                            const float* bias, float* out, float out_min, float out_max,
+                                            int tile_begin, int tile_end, float* scratch);
 
 }  // namespace xfeat::kernels
