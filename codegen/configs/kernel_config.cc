@@ -82,6 +82,7 @@ const KernelConfig kKernelConfigs[] = {
     {OpKind::kLinear, Isa::kGeneric, "f32_linear__generic", WeightLayout::kTransposed, 1, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kSoftmaxHeatmap8, Isa::kNeon, "f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw, 0, 4, SplitRule::kCellRows, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kSoftmaxHeatmap8, Isa::kAvx512, "f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16", WeightLayout::kOihw, 0, 16, SplitRule::kCellRows, 1, kAvx512Header, nullptr, nullptr},
     {OpKind::kSoftmaxHeatmap8, Isa::kGeneric, "f32_softmax_heatmap8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kResizeBilinear, Isa::kNeon, "f32_resize_bilinear__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kPlaneRowsOrChannels, 1, kNeonHeader, nullptr, nullptr},

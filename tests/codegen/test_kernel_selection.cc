@@ -6,6 +6,7 @@
 // only for neon.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "codegen/model/folded_model.h"
 #include "codegen/planner/plan_graph.h"
 #include "runtime/kernels/winograd_f4x4_3x3.h"
+#include "runtime/kernels/x86/kernels_avx512.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -101,10 +103,16 @@ TEST(KernelSelection, Avx512VariantsOrTheGenericFallback) {
   EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kAvx512).function, "f32_conv3x3s1p1__avx512f_8x32");
   EXPECT_STREQ(select_kernel(OpKind::kConv3x3s2, Isa::kAvx512).function, "f32_conv3x3s2p1__avx512f_8x32");
   EXPECT_STREQ(select_kernel(OpKind::kConv1x1, Isa::kAvx512).function, "f32_conv1x1__avx512f_8x32");
+  EXPECT_STREQ(select_kernel(OpKind::kConv3x3s1, Isa::kAvx512, {24, 24}).function,
+               "f32_conv3x3s1p1_wino4x4__avx512f_16x16");
+  EXPECT_EQ(select_kernel(OpKind::kConv3x3s1, Isa::kAvx512, {24, 24}).layout, WeightLayout::kWinograd4x4Blocked8);
+  EXPECT_STREQ(select_kernel(OpKind::kSoftmaxHeatmap8, Isa::kAvx512).function,
+               "f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16");
   for (OpKind kind : {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1})
     EXPECT_EQ(select_kernel(kind, Isa::kAvx512).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
+  const OpKind avx512_ops[] = {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1, OpKind::kSoftmaxHeatmap8};
   for (OpKind kind : kAllKinds) {
-    if (kind == OpKind::kConv3x3s1 || kind == OpKind::kConv3x3s2 || kind == OpKind::kConv1x1) continue;
+    if (std::find(std::begin(avx512_ops), std::end(avx512_ops), kind) != std::end(avx512_ops)) continue;
     EXPECT_EQ(select_kernel(kind, Isa::kAvx512).function, generic_name(kind)) << op_name(kind);
   }
 }
@@ -222,6 +230,17 @@ TEST(KernelSelection, WinogradServesTheWideStride1Layers) {
   }
   EXPECT_EQ(winograd, (std::vector<std::string>{"block2.0", "block2.1", "block3.1", "block4.1", "block4.2", "block5.1",
                                                 "block5.2", "block_fusion.0", "block_fusion.1"}));
+  // The AVX-512 row serves the same layers, with its wider scratch (kernels_avx512.h).
+  const PlannedGraph avx512 = planned_graph(Isa::kAvx512);
+  std::vector<std::string> avx512_winograd;
+  for (const Op& op : avx512.graph.ops) {
+    if (select_kernel(avx512.graph, op, Isa::kAvx512).layout != WeightLayout::kWinograd4x4Blocked8) continue;
+    avx512_winograd.push_back(op.layer);
+    ASSERT_GE(op.scratch, 0) << op.layer;
+    EXPECT_EQ(static_cast<size_t>(avx512.graph.buffers[op.scratch].w),
+              kernels::wino4x4_avx512_scratch_floats(avx512.graph.buffers[op.inputs[0]].c));
+  }
+  EXPECT_EQ(avx512_winograd, winograd);
 }
 
 TEST(KernelSelection, GeneratedGraphCallsTheSelectedKernels) {

@@ -25,11 +25,14 @@ xfeat_add_test(test_kernels_winograd SOURCES winograd_test.cc LIBS xfeat_kernels
 # SIMD kernels against the generic ones: the blocked-weight convolutions of this target (NEON on
 # aarch64, AVX-512 on x86-64, blocked_conv_kernels.h) and, on aarch64, the NEON softmax, resizes,
 # instance norm, add, space-to-depth, L2 normalisation, the fine_matcher's linear GEMM and the
-# Lucas–Kanade iterations. Cross builds run it under qemu-aarch64.
+# Lucas–Kanade iterations; on x86-64, the AVX-512 generic-op kernels (skipped on a CPU without
+# AVX-512F). Cross builds run it under qemu-aarch64.
 set(_simd_tests blocked_conv_test.cc)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   list(APPEND _simd_tests neon_elementwise_test.cc neon_instance_norm_test.cc neon_l2norm_channels_test.cc
     neon_linear_test.cc neon_lk_test.cc neon_resize_bilinear_test.cc neon_softmax_heatmap8_test.cc)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  list(APPEND _simd_tests avx512_softmax_heatmap8_test.cc)
 endif()
 xfeat_add_test(test_kernels_simd
   SOURCES ${_simd_tests}

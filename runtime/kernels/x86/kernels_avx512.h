@@ -52,4 +52,11 @@ void f32_conv3x3s1p1_wino4x4__avx512f_16x16(int in_c, int h, int w, const float*
                                             const float* bias, float* out, float out_min, float out_max,
                                             int tile_begin, int tile_end, float* scratch);
 
+// Keypoint heatmap (see f32_softmax_heatmap8__generic), 16 cells per iteration, exp by a degree-5
+// polynomial scaled by scalef (within 2 ulp of the exact exp, std::exp 0.5), each probability a
+// division as in the generic kernel. Tolerance: 1e-6 relative, plus FLT_MIN where results are
+// subnormal. Cell rows [row_begin, row_end) only.
+void f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16(int h, int w, const float* logits, float* heat, int row_begin,
+                                                     int row_end);
+
 }  // namespace xfeat::kernels

@@ -1,0 +1,60 @@
+// f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16 against the generic kernel (x86-64 with
+// AVX-512F only): every cell tail (w % 16), logits far apart (exp underflow, the max subtraction)
+// and the XFeat 44x60 cell grid. Tolerance (kernels_avx512.h): 1e-6 relative, plus FLT_MIN where
+// results are subnormal.
+#include <gtest/gtest.h>
+
+#include <cfloat>
+#include <random>
+#include <vector>
+
+#include "runtime/kernels/generic/kernels.h"
+#include "runtime/kernels/isa_support.h"
+#include "runtime/kernels/x86/kernels_avx512.h"
+#include "tests/kernels/kernel_test_data.h"
+
+namespace xfeat::kernels {
+namespace {
+
+using namespace xfeat::kernels::testing;
+
+constexpr int kLogits = 65;
+
+void compare(int h, int w, float range, uint32_t seed) {
+  std::mt19937 rng(seed);
+  GuardedBuffer logits(static_cast<size_t>(kLogits) * h * w);
+  fill_uniform(logits.data(), logits.size(), -range, range, rng);
+  GuardedBuffer expected(static_cast<size_t>(64) * h * w, kOutputGuard);
+  GuardedBuffer got(static_cast<size_t>(64) * h * w, kOutputGuard);
+  f32_softmax_heatmap8__generic(h, w, logits.data(), expected.data(), 0, h);
+  // In two row ranges (the graph's row split), the first possibly empty.
+  f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16(h, w, logits.data(), got.data(), 0, h / 2);
+  f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16(h, w, logits.data(), got.data(), h / 2, h);
+  ASSERT_TRUE(got.guards_intact()) << "h=" << h << " w=" << w << " range=" << range << " seed=" << seed;
+  for (size_t i = 0; i < got.size(); ++i) {
+    ASSERT_NEAR(got[i], expected[i], 1e-6 * expected[i] + FLT_MIN)
+        << "h=" << h << " w=" << w << " range=" << range << " seed=" << seed << " heat pixel " << i << " (row "
+        << i / (8 * w) << ", col " << i % (8 * w) << ")";
+  }
+}
+
+TEST(F32SoftmaxHeatmap8Avx512, AllCellTails) {
+  if (!cpu_runs_isa("avx512")) GTEST_SKIP() << "no AVX-512F";
+  for (int h : {1, 2, 3, 7}) {
+    for (int w : {1, 2, 3, 5, 8, 13, 15, 16, 17, 31, 32, 33, 60}) {
+      for (float range : {1.0f, 10.0f, 100.0f}) {
+        compare(h, w, range, kSeed);
+        if (::testing::Test::HasFatalFailure()) return;
+      }
+    }
+  }
+}
+
+TEST(F32SoftmaxHeatmap8Avx512, XFeatCellGrid) {
+  if (!cpu_runs_isa("avx512")) GTEST_SKIP() << "no AVX-512F";
+  compare(44, 60, 8.0f, kSeed);
+  compare(44, 60, 100.0f, kSeed + 1);
+}
+
+}  // namespace
+}  // namespace xfeat::kernels
