@@ -23,9 +23,18 @@ namespace xfeat::kernels::avx512 {
 constexpr int kPanelFloats = 16384;
 constexpr int kSegmentCols = 256;  // output columns of a segment: 8 tiles
 
+// Lanes l of a vector at columns x + l that lie in [begin, end).
+inline __mmask16 lanes_in(int x, int begin, int end) {
+  const int lo = std::clamp(begin - x, 0, kVectorFloats), hi = std::clamp(end - x, 0, kVectorFloats);
+  const unsigned below_hi = hi >= kVectorFloats ? 0xffffu : (1u << hi) - 1;
+  const unsigned below_lo = lo >= kVectorFloats ? 0xffffu : (1u << lo) - 1;
+  return static_cast<__mmask16>(below_hi & ~below_lo);
+}
+
 // Panel row of input row `src` (nullptr: a padding row) for the segment of `n` output columns
 // starting at output column xs. Columns outside 0..w-1 are zeros. Tiles mask their loads to the
-// segment, so the row holds exactly the columns they read.
+// segment, so the row holds exactly the columns they read. Vector copies with masked loads:
+// masked-off lanes are never read, so their addresses may lie outside the row.
 template <int kStride>
 void pack_panel_row(const float* src, int w, int xs, int n, float* dst);
 
@@ -33,32 +42,31 @@ template <>
 inline void pack_panel_row<1>(const float* src, int w, int xs, int n, float* dst) {
   const int span = n + 2;
   const int x0 = xs - 1;
-  if (src == nullptr) {
-    std::fill(dst, dst + span, 0.0f);
-    return;
-  }
-  for (int i = 0; i < span; ++i) {
-    const int x = x0 + i;
-    dst[i] = x >= 0 && x < w ? src[x] : 0.0f;
+  for (int i = 0; i < span; i += kVectorFloats) {
+    const __mmask16 store = lanes_in(i, 0, span);
+    const __m512 v = src == nullptr ? _mm512_setzero_ps() : _mm512_maskz_loadu_ps(lanes_in(x0 + i, 0, w), src + x0 + i);
+    _mm512_mask_storeu_ps(dst + i, store, v);
   }
 }
 
+// Stride 2: 32 input columns a step, unzipped into 16 even and 16 odd panel columns.
 template <>
 inline void pack_panel_row<2>(const float* src, int w, int xs, int n, float* dst) {
-  const int span = 2 * n + 1;
-  if (src == nullptr) {
-    std::fill(dst, dst + span, 0.0f);
-    return;
-  }
   float* even = dst;
   float* odd = dst + n + 1;
-  for (int i = 0; i <= n; ++i) {
-    const int x = 2 * (xs + i) - 1;
-    even[i] = x >= 0 && x < w ? src[x] : 0.0f;
-  }
-  for (int i = 0; i < n; ++i) {
-    const int x = 2 * (xs + i);
-    odd[i] = x < w ? src[x] : 0.0f;
+  const __m512i even_lanes = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i odd_lanes = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+  for (int i = 0; i <= n; i += kVectorFloats) {
+    __m512 e = _mm512_setzero_ps(), o = _mm512_setzero_ps();
+    if (src != nullptr) {
+      const int x = 2 * (xs + i) - 1;  // even[i]'s column; odd[i] is x + 1
+      const __m512 a = _mm512_maskz_loadu_ps(lanes_in(x, 0, w), src + x);
+      const __m512 b = _mm512_maskz_loadu_ps(lanes_in(x + kVectorFloats, 0, w), src + x + kVectorFloats);
+      e = _mm512_permutex2var_ps(a, even_lanes, b);
+      o = _mm512_permutex2var_ps(a, odd_lanes, b);
+    }
+    _mm512_mask_storeu_ps(even + i, lanes_in(i, 0, n + 1), e);
+    _mm512_mask_storeu_ps(odd + i, lanes_in(i, 0, n), o);
   }
 }
 
