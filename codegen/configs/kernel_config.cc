@@ -86,6 +86,7 @@ const KernelConfig kKernelConfigs[] = {
     {OpKind::kSoftmaxHeatmap8, Isa::kGeneric, "f32_softmax_heatmap8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kResizeBilinear, Isa::kNeon, "f32_resize_bilinear__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kPlaneRowsOrChannels, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kResizeBilinear, Isa::kAvx512, "f32_resize_bilinear__avx512f_x16", WeightLayout::kOihw, 0, 16, SplitRule::kPlaneRowsOrChannels, 1, kAvx512Header, nullptr, nullptr},
     {OpKind::kResizeBilinear, Isa::kGeneric, "f32_resize_bilinear__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kResizeBilinearScaled, Isa::kNeon, "f32_resize_bilinear_scaled__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kNone, 1, kNeonHeader, nullptr, nullptr},
     {OpKind::kResizeBilinearScaled, Isa::kGeneric, "f32_resize_bilinear_scaled__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},

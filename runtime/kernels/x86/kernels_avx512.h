@@ -52,6 +52,12 @@ void f32_conv3x3s1p1_wino4x4__avx512f_16x16(int in_c, int h, int w, const float*
                                             const float* bias, float* out, float out_min, float out_max,
                                             int tile_begin, int tile_end, float* scratch);
 
+// Bilinear resize to an output size (see f32_resize_bilinear__generic), 16 output columns per
+// vector: bit-exact with the generic kernel (the same taps, products and sums, none fused; the
+// generic kernel's x86-64 build fuses none either). Output rows [row_begin, row_end) only.
+void f32_resize_bilinear__avx512f_x16(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float* out,
+                                      int row_begin, int row_end);
+
 // Keypoint heatmap (see f32_softmax_heatmap8__generic), 16 cells per iteration, exp by a degree-5
 // polynomial scaled by scalef (within 2 ulp of the exact exp, std::exp 0.5), each probability a
 // division as in the generic kernel. Tolerance: 1e-6 relative, plus FLT_MIN where results are
