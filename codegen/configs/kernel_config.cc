@@ -93,6 +93,7 @@ const KernelConfig kKernelConfigs[] = {
 
     {OpKind::kU8ToF32, Isa::kGeneric, "u8_to_f32__generic", WeightLayout::kOihw, 0, 1, SplitRule::kRows, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kInstanceNorm, Isa::kNeon, "f32_instance_norm__neon_x16", WeightLayout::kOihw, 0, 8, SplitRule::kPlaneBlocksOrChannels, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kInstanceNorm, Isa::kAvx512, "f32_instance_norm__avx512f_x32", WeightLayout::kOihw, 0, 32, SplitRule::kPlaneBlocksOrChannels, 1, kAvx512Header, nullptr, nullptr},
     {OpKind::kInstanceNorm, Isa::kGeneric, "f32_instance_norm__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneBlocksOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kAvgPool4, Isa::kGeneric, "f32_avgpool4x4s4__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kAdd, Isa::kNeon, "f32_add__neon_x16", WeightLayout::kOihw, 0, 16, SplitRule::kElements, kElementGrain, kNeonHeader, nullptr, nullptr},

@@ -73,6 +73,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     x86/f32_conv1x1__avx512f_8x32.cc
     x86/f32_conv3x3s1p1__avx512f_8x32.cc
     x86/f32_conv3x3s1p1_wino4x4__avx512f_16x16.cc
+    x86/f32_instance_norm__avx512f_x32.cc
+    x86/f32_instance_norm_apply__avx512f_x32.cc
+    x86/f32_instance_norm_partials__avx512f_x32.cc
     x86/f32_resize_bilinear__avx512f_x16.cc
     x86/f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16.cc
     x86/f32_conv3x3s2p1__avx512f_8x32.cc)

@@ -52,6 +52,19 @@ void f32_conv3x3s1p1_wino4x4__avx512f_16x16(int in_c, int h, int w, const float*
                                             const float* bias, float* out, float out_min, float out_max,
                                             int tile_begin, int tile_end, float* scratch);
 
+// Instance normalisation (see f32_instance_norm__generic and its passes in kernels.h), 32 pixels
+// per iteration: the block sums in four zmm accumulators of doubles, the normalisation in double.
+// f32_instance_norm__avx512f_x32 runs the two passes below as the graph's split does, so both give
+// the same bits at any thread count. Tolerance: the block sums are double sums of the same terms in
+// another order (and (x - mean)^2 fused, which x86-64's generic build does not), within
+// kInstanceNormBlock * DBL_EPSILON times their terms' magnitudes (tested: 1e-12); the apply pass is
+// bit-exact; an output differs from the generic one by at most 1 ulp.
+void f32_instance_norm__avx512f_x32(int c, int pixels, const float* in, float* out, float eps);
+void f32_instance_norm_partials__avx512f_x32(int pixels, const float* in, const double* mean, int block_begin,
+                                             int block_end, double* partials);
+void f32_instance_norm_apply__avx512f_x32(const float* in, double mean, double inv_std, float* out, int pixel_begin,
+                                          int pixel_end);
+
 // Bilinear resize to an output size (see f32_resize_bilinear__generic), 16 output columns per
 // vector: bit-exact with the generic kernel (the same taps, products and sums, none fused; the
 // generic kernel's x86-64 build fuses none either). Output rows [row_begin, row_end) only.
