@@ -100,6 +100,7 @@ const KernelConfig kKernelConfigs[] = {
     {OpKind::kAdd, Isa::kGeneric, "f32_add__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
     {OpKind::kSigmoid, Isa::kGeneric, "f32_sigmoid__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
     {OpKind::kSpaceToDepth8, Isa::kNeon, "f32_space_to_depth8__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kCellRows, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kSpaceToDepth8, Isa::kAvx512, "f32_space_to_depth8__avx512f_x16", WeightLayout::kOihw, 0, 16, SplitRule::kCellRows, 1, kAvx512Header, nullptr, nullptr},
     {OpKind::kSpaceToDepth8, Isa::kGeneric, "f32_space_to_depth8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kL2NormChannels, Isa::kNeon, "f32_l2norm_channels__neon_x16", WeightLayout::kOihw, 0, 16, SplitRule::kPixels, kPixelGrain, kNeonHeader, nullptr, nullptr},
     {OpKind::kL2NormChannels, Isa::kGeneric, "f32_l2norm_channels__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPixels, kPixelGrain, kGenericHeader, nullptr, nullptr},

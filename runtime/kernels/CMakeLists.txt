@@ -78,6 +78,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     x86/f32_instance_norm_partials__avx512f_x32.cc
     x86/f32_resize_bilinear__avx512f_x16.cc
     x86/f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16.cc
+    x86/f32_space_to_depth8__avx512f_x16.cc
     x86/f32_conv3x3s2p1__avx512f_8x32.cc)
   target_sources(xfeat_kernels PRIVATE ${_xfeat_avx512_kernels})
   # GCC 12's avx512fintrin.h initialises _mm512_undefined_ps() from itself, which

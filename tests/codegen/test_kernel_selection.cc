@@ -112,8 +112,9 @@ TEST(KernelSelection, Avx512VariantsOrTheGenericFallback) {
     EXPECT_EQ(select_kernel(kind, Isa::kAvx512).layout, WeightLayout::kOutputBlocked8) << op_name(kind);
   EXPECT_STREQ(select_kernel(OpKind::kResizeBilinear, Isa::kAvx512).function, "f32_resize_bilinear__avx512f_x16");
   EXPECT_STREQ(select_kernel(OpKind::kInstanceNorm, Isa::kAvx512).function, "f32_instance_norm__avx512f_x32");
+  EXPECT_STREQ(select_kernel(OpKind::kSpaceToDepth8, Isa::kAvx512).function, "f32_space_to_depth8__avx512f_x16");
   const OpKind avx512_ops[] = {OpKind::kConv3x3s1, OpKind::kConv3x3s2, OpKind::kConv1x1, OpKind::kSoftmaxHeatmap8,
-                               OpKind::kResizeBilinear, OpKind::kInstanceNorm};
+                               OpKind::kResizeBilinear, OpKind::kInstanceNorm, OpKind::kSpaceToDepth8};
   for (OpKind kind : kAllKinds) {
     if (std::find(std::begin(avx512_ops), std::end(avx512_ops), kind) != std::end(avx512_ops)) continue;
     EXPECT_EQ(select_kernel(kind, Isa::kAvx512).function, generic_name(kind)) << op_name(kind);

@@ -71,6 +71,10 @@ void f32_instance_norm_apply__avx512f_x32(const float* in, double mean, double i
 void f32_resize_bilinear__avx512f_x16(int c, int in_h, int in_w, const float* in, int out_h, int out_w, float* out,
                                       int row_begin, int row_end);
 
+// Space-to-depth by 8x8 cells (see f32_space_to_depth8__generic), 16 cells per iteration: a copy,
+// bit-exact. Cell rows [row_begin, row_end) only.
+void f32_space_to_depth8__avx512f_x16(int h, int w, const float* in, float* out, int row_begin, int row_end);
+
 // Keypoint heatmap (see f32_softmax_heatmap8__generic), 16 cells per iteration, exp by a degree-5
 // polynomial scaled by scalef (within 2 ulp of the exact exp, std::exp 0.5), each probability a
 // division as in the generic kernel. Tolerance: 1e-6 relative, plus FLT_MIN where results are

@@ -1,0 +1,45 @@
+// f32_space_to_depth8__avx512f_x16 against the generic kernel (x86-64 with AVX-512F only): bit for
+// bit (a copy), on every tail of its 16-cell loop, on row ranges and on XFeat's frame.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <utility>
+
+#include "runtime/kernels/generic/kernels.h"
+#include "runtime/kernels/isa_support.h"
+#include "runtime/kernels/x86/kernels_avx512.h"
+#include "tests/kernels/kernel_test_data.h"
+
+namespace xfeat::kernels {
+namespace {
+
+using namespace xfeat::kernels::testing;
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
+
+TEST(F32SpaceToDepth8Avx512, BitExactOnShapesAndRowRanges) {
+  if (!cpu_runs_isa("avx512")) GTEST_SKIP() << "no AVX-512F";
+  std::mt19937 rng(kSeed);
+  // Cell columns: under one 16-cell step, tails 1 to 15, several steps, XFeat's 480x352 frame (60 cells).
+  const std::pair<int, int> shapes[] = {{8, 8},    {16, 24},   {8, 120},  {24, 128}, {16, 136},
+                                        {8, 248},  {16, 256},  {8, 264},  {24, 376}, {352, 480}};
+  for (auto [h, w] : shapes) {
+    const int cells_h = h / 8, cells_w = w / 8;
+    GuardedBuffer in(static_cast<size_t>(h) * w);
+    fill_uniform(in.data(), in.size(), -1.0f, 1.0f, rng);
+    const std::pair<int, int> row_ranges[] = {{0, cells_h}, {0, cells_h / 2}, {cells_h / 2, cells_h}};
+    for (auto [begin, end] : row_ranges) {
+      const size_t n = static_cast<size_t>(64) * cells_h * cells_w;
+      GuardedBuffer expected(n, kOutputGuard), got(n, kOutputGuard);
+      f32_space_to_depth8__generic(h, w, in.data(), expected.data(), begin, end);
+      f32_space_to_depth8__avx512f_x16(h, w, in.data(), got.data(), begin, end);
+      ASSERT_TRUE(got.guards_intact()) << h << "x" << w;
+      for (size_t i = 0; i < n; ++i)
+        ASSERT_TRUE(same_bits(got[i], expected[i])) << h << "x" << w << " rows " << begin << ".." << end << " at " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace xfeat::kernels
