@@ -18,8 +18,8 @@ xfeat_add_test(test_kernels
   LIBS xfeat_kernels xfeat_codegen_model
 )
 
-# Winograd F(4x4, 3x3) against the exact direct convolution: the generic kernel, and on aarch64
-# the NEON one.
+# Winograd F(4x4, 3x3) against the exact direct convolution: the generic kernel, on aarch64 the
+# NEON one, on x86-64 with AVX-512F the AVX-512 one (also against the generic kernel).
 xfeat_add_test(test_kernels_winograd SOURCES winograd_test.cc LIBS xfeat_kernels)
 
 # SIMD kernels against the generic ones: the blocked-weight convolutions of this target (NEON on

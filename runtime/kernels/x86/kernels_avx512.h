@@ -1,17 +1,20 @@
 // AVX-512F fp32 kernels for x86-64 development hosts (Skylake-SP, Ice Lake, Zen 4, Zen 5 and
 // later). Each mirrors the generic kernel of the same operation (runtime/kernels/generic/
-// kernels.h, the specification) and is tested against it (tests/kernels/blocked_conv_test.cc).
+// kernels.h, the specification) and is tested against it (tests/kernels/blocked_conv_test.cc,
+// winograd_test.cc and avx512_*_test.cc; the tests skip on a CPU without AVX-512F).
 // codegen/emit/kernel_selection.cc picks them per layer for `--isa avx512`; only x86-64 builds
 // compile them (with -mavx512f), and a graph that calls them refuses to run on a CPU without
 // AVX-512F (runtime/kernels/isa_support.h). The product runs NEON on Cortex-A53; these exist so the
 // x86-64 machines the library is developed and tested on run it at their speed.
 //
 // Names: <dtype>_<op>__avx512f_<tile>, tile = output channels x pixels of the register tile
-// (MRxNR). Same argument lists as the generic kernels; weights and bias packed as
-// WeightLayout::kOutputBlocked8 (weight_layout.h), as for the NEON kernels.
+// (MRxNR), or x<elements per iteration> for the other ops. Same argument lists as the generic
+// kernels; direct convolution weights and bias packed as WeightLayout::kOutputBlocked8
+// (weight_layout.h), the Winograd one's as kWinograd4x4Blocked8, as for the NEON kernels.
 //
-// Tolerance against the generic kernels (FMA rounds once per multiply-add, and the sums run in
-// another order): the NEON kernels' bound (runtime/kernels/arm/kernels_neon.h),
+// Tolerance of the direct convolutions against the generic kernels (FMA rounds once per
+// multiply-add, and the sums run in another order): the NEON kernels' bound
+// (runtime/kernels/arm/kernels_neon.h),
 //   |avx512 - generic| <= 4 * FLT_EPSILON * sqrt(K) * (|bias| + sum |w * x|),  K = in_c * k * k + 1.
 #pragma once
 
