@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "runtime/kernels/winograd_f4x4_3x3.h"
+#include "runtime/kernels/x86/kernels_avx512.h"
 
 namespace xfeat::codegen {
 namespace {
@@ -35,6 +36,7 @@ bool winograd_serves(const LayerChannels& layer) {
   return layer.in_c >= kWinogradMinChannels && layer.out_c >= kWinogradMinChannels;
 }
 size_t winograd_scratch(const LayerChannels& layer) { return kernels::winograd::scratch_floats(layer.in_c); }
+size_t winograd_scratch_avx512(const LayerChannels& layer) { return kernels::wino4x4_avx512_scratch_floats(layer.in_c); }
 
 }  // namespace
 
@@ -64,6 +66,7 @@ const KernelConfig kKernelConfigs[] = {
     // op                           isa           function                                layout                          mr  nr  split                        grain              header
     {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1_wino4x4__neon_8x12", WeightLayout::kWinograd4x4Blocked8, 8, 12, SplitRule::kOutChannelsOrTilesPerScratchSlot, kConvChannelGrain, kNeonHeader, winograd_serves, winograd_scratch},
     {OpKind::kConv3x3s1, Isa::kNeon, "f32_conv3x3s1p1__neon_8x12", WeightLayout::kOutputBlocked8, 8, 12, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kNeonHeader, nullptr, nullptr},
+    {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1_wino4x4__avx512f_16x16", WeightLayout::kWinograd4x4Blocked8, 16, 16, SplitRule::kOutChannelsOrTilesPerScratchSlot, kConvChannelGrain, kAvx512Header, winograd_serves, winograd_scratch_avx512},
     {OpKind::kConv3x3s1, Isa::kAvx512, "f32_conv3x3s1p1__avx512f_8x32", WeightLayout::kOutputBlocked8, 8, 32, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kAvx512Header, nullptr, nullptr},
     {OpKind::kConv3x3s1, Isa::kGeneric, "f32_conv3x3s1p1__generic", WeightLayout::kOihw, 4, 1, SplitRule::kOutChannelsOrRows, kConvChannelGrain, kGenericHeader, nullptr, nullptr},
 
@@ -79,21 +82,25 @@ const KernelConfig kKernelConfigs[] = {
     {OpKind::kLinear, Isa::kGeneric, "f32_linear__generic", WeightLayout::kTransposed, 1, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kSoftmaxHeatmap8, Isa::kNeon, "f32_softmax_heatmap8__neon_rr2_p5_x4", WeightLayout::kOihw, 0, 4, SplitRule::kCellRows, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kSoftmaxHeatmap8, Isa::kAvx512, "f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16", WeightLayout::kOihw, 0, 16, SplitRule::kCellRows, 1, kAvx512Header, nullptr, nullptr},
     {OpKind::kSoftmaxHeatmap8, Isa::kGeneric, "f32_softmax_heatmap8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kResizeBilinear, Isa::kNeon, "f32_resize_bilinear__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kPlaneRowsOrChannels, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kResizeBilinear, Isa::kAvx512, "f32_resize_bilinear__avx512f_x16", WeightLayout::kOihw, 0, 16, SplitRule::kPlaneRowsOrChannels, 1, kAvx512Header, nullptr, nullptr},
     {OpKind::kResizeBilinear, Isa::kGeneric, "f32_resize_bilinear__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kResizeBilinearScaled, Isa::kNeon, "f32_resize_bilinear_scaled__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kNone, 1, kNeonHeader, nullptr, nullptr},
     {OpKind::kResizeBilinearScaled, Isa::kGeneric, "f32_resize_bilinear_scaled__generic", WeightLayout::kOihw, 0, 1, SplitRule::kNone, 1, kGenericHeader, nullptr, nullptr},
 
     {OpKind::kU8ToF32, Isa::kGeneric, "u8_to_f32__generic", WeightLayout::kOihw, 0, 1, SplitRule::kRows, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kInstanceNorm, Isa::kNeon, "f32_instance_norm__neon_x16", WeightLayout::kOihw, 0, 8, SplitRule::kPlaneBlocksOrChannels, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kInstanceNorm, Isa::kAvx512, "f32_instance_norm__avx512f_x32", WeightLayout::kOihw, 0, 32, SplitRule::kPlaneBlocksOrChannels, 1, kAvx512Header, nullptr, nullptr},
     {OpKind::kInstanceNorm, Isa::kGeneric, "f32_instance_norm__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneBlocksOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kAvgPool4, Isa::kGeneric, "f32_avgpool4x4s4__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPlaneRowsOrChannels, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kAdd, Isa::kNeon, "f32_add__neon_x16", WeightLayout::kOihw, 0, 16, SplitRule::kElements, kElementGrain, kNeonHeader, nullptr, nullptr},
     {OpKind::kAdd, Isa::kGeneric, "f32_add__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
     {OpKind::kSigmoid, Isa::kGeneric, "f32_sigmoid__generic", WeightLayout::kOihw, 0, 1, SplitRule::kElements, kElementGrain, kGenericHeader, nullptr, nullptr},
     {OpKind::kSpaceToDepth8, Isa::kNeon, "f32_space_to_depth8__neon_x4", WeightLayout::kOihw, 0, 4, SplitRule::kCellRows, 1, kNeonHeader, nullptr, nullptr},
+    {OpKind::kSpaceToDepth8, Isa::kAvx512, "f32_space_to_depth8__avx512f_x16", WeightLayout::kOihw, 0, 16, SplitRule::kCellRows, 1, kAvx512Header, nullptr, nullptr},
     {OpKind::kSpaceToDepth8, Isa::kGeneric, "f32_space_to_depth8__generic", WeightLayout::kOihw, 0, 1, SplitRule::kCellRows, 1, kGenericHeader, nullptr, nullptr},
     {OpKind::kL2NormChannels, Isa::kNeon, "f32_l2norm_channels__neon_x16", WeightLayout::kOihw, 0, 16, SplitRule::kPixels, kPixelGrain, kNeonHeader, nullptr, nullptr},
     {OpKind::kL2NormChannels, Isa::kGeneric, "f32_l2norm_channels__generic", WeightLayout::kOihw, 0, 1, SplitRule::kPixels, kPixelGrain, kGenericHeader, nullptr, nullptr},
