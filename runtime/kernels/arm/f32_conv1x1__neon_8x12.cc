@@ -9,7 +9,7 @@
 //
 // Per tile and input channel: one 8-float weight load (a column of the tile), one 12-float load
 // of the input row (`pixels` floats apart between channels) and 24 fmla by lane, three channels per
-// loop iteration (neon::main_tile_8x12, inline asm); the tile stays in 24 q registers over all
+// loop iteration (neon::tile_8xn, inline asm); the tile stays in 24 q registers over all
 // input channels, so out is written once, clamped. Pixels run in chunks of kPixelChunk so the
 // chunk of the input (in_c x 96 floats, 24 KiB at 64 channels) stays in L1 while every output
 // block reads it.
@@ -45,36 +45,12 @@ struct Block {
   float out_min, out_max;  // broadcast after each tile's loop, which needs the registers
 };
 
-// 8 output channels x 12 pixels starting at pixel p, the main tile: neon::main_tile_8x12.
-void tile_8x12(const Block& b, const float* in, size_t p) {
-  neon::main_tile_8x12(neon::consecutive_steps(b.weights, in + p, b.pixels, b.in_c), b.bias, b.c, p, true, b.out_min,
-                       b.out_max);
-}
-
-// 8 output channels x NR pixels starting at pixel p (neon::Tile), the tails of 8-11 (NR = 8) and
-// 4-7 (NR = 4) pixels: per input channel one 8-float weight load, one NR-float input load, 8 * NR/4
-// fmla by lane. Two input channels per iteration, then the odd one.
-// Not inlined: the tails run at most once per block and chunk, so their call costs nothing, and
-// they stay out of the pixel loop's registers.
+// 8 output channels x NR pixels starting at pixel p: the main tile (NR = 12) and the tails of 8-11
+// (8) and 4-7 (4) pixels, neon::tile_8xn.
 template <int NR>
-__attribute__((noinline)) void tile_8xNR(const Block& b, const float* in, size_t p) {
-  neon::Tile<kTileRows, NR> t;
-  t.set_bias(b.bias);
-  const float* w = b.weights;
-  const float* x0 = in + p;
-  const float* x1 = x0 + b.pixels;
-  const size_t step = 2 * b.pixels;
-  int k = b.in_c;
-  for (; k >= 2; k -= 2) {
-    t.fma(w, x0);
-    t.fma(w + kTileRows, x1);
-    w += 2 * kTileRows;
-    x0 += step;
-    x1 += step;
-  }
-  if (k != 0) t.fma(w, x0);
-  t.clamp(b.out_min, b.out_max);
-  t.store(b.c, p);
+void tile_8xNR(const Block& b, const float* in, size_t p) {
+  neon::tile_8xn<NR>(neon::consecutive_steps(b.weights, in + p, b.pixels, b.in_c), b.bias, b.c, p, true, b.out_min,
+                     b.out_max);
 }
 
 // 8 output channels x 1 pixel (the last 1-3): the accumulators run over output channels.
@@ -131,7 +107,7 @@ void f32_conv1x1__neon_8x12(int in_c, int pixels, const float* in, int out_c, co
       float* out_block = out + static_cast<size_t>(ob) * kTileRows * pixels;
       for (int j = 0; j < kTileRows; ++j) b.c[j] = neon::tile_row_ptr(out_block, b.pixels, j, valid);
       int p = p0;
-      for (; p + kMainTileCols <= end; p += kMainTileCols) tile_8x12(b, in, p);
+      for (; p + kMainTileCols <= end; p += kMainTileCols) tile_8xNR<kMainTileCols>(b, in, p);
       if (end - p >= kTileCols) {
         tile_8xNR<kTileCols>(b, in, p);
         p += kTileCols;

@@ -16,7 +16,7 @@
 //     copy of their rows, and V = B^T (d B) goes to scratch as V[36][in_c][12] (in assembly, two
 //     groups of 4 tiles at a time);
 //  2. per block of 8 output channels and each of the 36 positions, the GEMM M = U V over the input
-//     channels in an 8 x 12 register tile (neon_tile.h, main_tile_8x12: per channel one 8-float
+//     channels in an 8 x 12 register tile (neon_tile.h, tile_8xn<12>: per channel one 8-float
 //     weight column, one 12-float V load, 24 fmla by lane), stored as M[36][8][12];
 //  3. output transform Y = A^T (M A) per output channel (two at a time), 4 tiles per vector, +
 //     bias, clamp; a 4x4 transpose turns it into each tile's 4 columns, stored where the image
@@ -335,7 +335,7 @@ __attribute__((noinline)) void multiply(int in_c, const float* u, const float* v
     float* c[kBlockChannels];
     for (int j = 0; j < kBlockChannels; ++j) c[j] = m + (p * kBlockChannels + j) * kBlockTiles;
     if constexpr (NR == kBlockTiles) {
-      neon::main_tile_8x12(neon::consecutive_steps(up, vp, kBlockTiles, in_c), kZero, c, 0, false, 0.0f, 0.0f);
+      neon::tile_8xn<12>(neon::consecutive_steps(up, vp, kBlockTiles, in_c), kZero, c, 0, false, 0.0f, 0.0f);
     } else {
       neon::Tile<kBlockChannels, NR> t;
       t.set_bias(kZero);

@@ -10,7 +10,7 @@
 // ascending order (ic, then ky). For a tile at segment column x, tap kx of a row is the contiguous
 // floats at row + x + offset[kx], offset = {0, off1, off2}; padding is zeros in the panel, so the
 // hot loop has no border test. Per row: 3 weight loads (8 floats), 3 input loads (12 floats) and 72
-// fmla by lane, 84 instructions in the 8x12 tile (main_tile_8x12).
+// fmla by lane, 84 instructions in the 8x12 tile (tile_8xn).
 // Weights: kOutputBlocked8, already offset to the panel's first input channel; the rows of one
 // block are `block_stride` floats apart in the weight array ([ic][ky][kx][8] runs contiguously).
 #pragma once
@@ -44,16 +44,15 @@ struct PanelTiles {
   float out_min, out_max;
 };
 
-// One MR x NR tile (MR = 8, or 4 for a block of at most 4 valid output channels: the weights are
-// lanes 0-3 of the block's packed groups of 8, and half the multiply-adds are saved; NR = 12, the
-// main tile with 24 accumulators and 3 loads per 24 fmla, or 8 and 4 for the tails) at panel
-// column x, all columns loaded and stored (tails narrower than NR go through a stack tile,
+// One 4 x NR tile of a block of at most 4 valid output channels (the weights are lanes 0-3 of the
+// block's packed groups of 8, and half the multiply-adds are saved; NR = 12, or 8 and 4 for the
+// tails) at panel column x, all columns loaded and stored (tails narrower than NR go through a stack tile,
 // conv3x3_tail_tile, so this code has no partial-column branch). c[j] is the output of tile row j
 // at the tile's first column (aliased past the valid rows). Called through conv3x3_tile.
-template <int MR, int NR>
-inline void conv3x3_tile_body(const PanelTiles& p, const float* w_block, const float* bias,
-                              float* const c[kTileRows], int x) {
-  Tile<MR, NR> t;
+template <int NR>
+inline void conv3x3_tile_4rows(const PanelTiles& p, const float* w_block, const float* bias,
+                               float* const c[kTileRows], int x) {
+  Tile<4, NR> t;
   if (p.first) {
     t.set_bias(bias);
   } else {  // a later chunk: continue the partial sums in out
@@ -78,19 +77,14 @@ inline void conv3x3_tile_body(const PanelTiles& p, const float* w_block, const f
   t.store(c, 0);
 }
 
-// The 8-row tiles, never inlined (inlined into the block loop, GCC's 8x12 tile loop got 4 vector
-// moves). Flattened: the body is inlined here whatever its size. The 8x12 tile is main_tile_8x12
-// (neon_tile.h, inline asm), a panel row (its 3 taps) per loop iteration.
+// The 8-row tiles (tile_8xn, neon_tile.h: inline asm, a panel row's 3 taps per step triple), never
+// inlined: inlined into the block loop, GCC's 8x12 tile loop got 4 vector moves.
 template <int NR>
-__attribute__((noinline, flatten)) void conv3x3_tile_8rows(const PanelTiles& p, const float* w_block,
-                                                           const float* bias, float* const c[kTileRows], int x) {
-  if constexpr (NR == kMainTileCols) {
-    const float* x0 = p.panel + x;
-    main_tile_8x12(MainTileSteps{w_block, {x0, x0 + p.off1, x0 + p.off2}, p.span, static_cast<size_t>(p.rows), 0, 0},
-                   p.first ? bias : nullptr, c, 0, p.last, p.out_min, p.out_max);
-  } else {
-    conv3x3_tile_body<kTileRows, NR>(p, w_block, bias, c, x);
-  }
+__attribute__((noinline)) void conv3x3_tile_8rows(const PanelTiles& p, const float* w_block, const float* bias,
+                                                  float* const c[kTileRows], int x) {
+  const float* x0 = p.panel + x;
+  tile_8xn<NR>(MainTileSteps{w_block, {x0, x0 + p.off1, x0 + p.off2}, p.span, static_cast<size_t>(p.rows), 0, 0},
+               p.first ? bias : nullptr, c, 0, p.last, p.out_min, p.out_max);
 }
 
 // The MR x NR tile: 8-row tiles out of line, 4-row ones left to GCC, which inlines them (GCC 12
@@ -103,7 +97,7 @@ inline void conv3x3_tile(const PanelTiles& p, const float* w_block, const float*
   if constexpr (MR == kTileRows) {
     conv3x3_tile_8rows<NR>(p, w_block, bias, c, x);
   } else {
-    conv3x3_tile_body<MR, NR>(p, w_block, bias, c, x);
+    conv3x3_tile_4rows<NR>(p, w_block, bias, c, x);
   }
 }
 
