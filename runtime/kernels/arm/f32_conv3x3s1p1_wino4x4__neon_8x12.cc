@@ -18,9 +18,9 @@
 //  2. per block of 8 output channels and each of the 36 positions, the GEMM M = U V over the input
 //     channels in an 8 x 12 register tile (neon_tile.h, main_tile_8x12: per channel one 8-float
 //     weight column, one 12-float V load, 24 fmla by lane), stored as M[36][8][12];
-//  3. output transform Y = A^T (M A) per output channel (two at a time), 4 tiles per vector, +
-//     bias, clamp; a 4x4 transpose turns it into each tile's 4 columns, stored where the image
-//     has them.
+//  3. output transform Y = A^T (M A) per output channel, 4 tiles per vector, + bias, clamp; a 4x4
+//     transpose turns it into each tile's 4 columns, stored where the image has them (in
+//     assembly).
 // Tails: a last block of 1-11 tiles runs 4-, 8- or 12-wide (the extra tiles repeat its last tile;
 // their outputs are not stored); tiles sticking out of the image store only their pixels inside it.
 #include <arm_neon.h>
@@ -324,8 +324,7 @@ void transform_input(int in_c, int h, int w, const float* in, const TileBlock& b
 }
 
 // M[p][8][12] = sum over ic of U[p][ic][8] x V[p][ic][NR] for the 8 output channels at `u`.
-// Not inlined: the asm tile clobbers every vector register, and inlined beside the transforms it
-// changes their register allocation (transform_output's loop: 26 instructions instead of 23).
+// Not inlined: the asm tile clobbers every vector register.
 template <int NR>
 __attribute__((noinline)) void multiply(int in_c, const float* u, const float* v, float* m) {
   static const float kZero[kBlockChannels] = {};
@@ -345,64 +344,197 @@ __attribute__((noinline)) void multiply(int in_c, const float* u, const float* v
   }
 }
 
-// Output channels j .. j + NC - 1 of the block: Y = A^T (M A) + bias, clamped, into their planes
-// out + k * plane. NC = 2 interleaves two channels' independent arithmetic.
-template <int NC>
-void transform_output(const float* m, int j, const float* bias, int h, int w, const TileBlock& b, float* out,
-                      size_t plane, float out_min, float out_max) {
-  const int nt = b.tiles;
-  const float32x4_t vmin = vdupq_n_f32(out_min), vmax = vdupq_n_f32(out_max);
-  for (int i0 = 0; i0 < nt; i0 += 4) {
-    float32x4_t t[NC][kInputTile][kTile];  // M A, row by row
-#pragma GCC unroll 2  // two independent rows per step: 1% of the kernel (3 or 6: none)
-    for (int r = 0; r < kInputTile; ++r) {
-      for (int k = 0; k < NC; ++k) {
-        float32x4_t row[kInputTile];
-        for (int c = 0; c < kInputTile; ++c)
-          row[c] = vld1q_f32(m + ((r * kInputTile + c) * kBlockChannels + j + k) * kBlockTiles + i0);
-        winograd::output_transform_1d(row, t[k][r]);
-      }
-    }
-    float32x4_t y[NC][kTile][kTile];  // y[channel][row][col], lane = tile
-    for (int c = 0; c < kTile; ++c) {
-      for (int k = 0; k < NC; ++k) {
-        const float32x4_t col[kInputTile] = {t[k][0][c], t[k][1][c], t[k][2][c], t[k][3][c], t[k][4][c], t[k][5][c]};
-        float32x4_t o[kTile];
-        winograd::output_transform_1d(col, o);
-        const float32x4_t vbias = vdupq_n_f32(bias[k]);
-        for (int r = 0; r < kTile; ++r) y[k][r][c] = neon::clamp_f32x4(vaddq_f32(o[r], vbias), vmin, vmax);
-      }
-    }
-    const int tiles = std::min(4, nt - i0);
-    // 4 consecutive tiles of one tile row, all inside: each output row is 4 contiguous vectors.
+// The 1-D output transform A^T m of winograd::output_transform_1d, the 4 tiles of a vector each a
+// lane: m0..m5 in R(0)..R(5), y0..y3 out in R(0), R(1), R(6), R(2); v31 = {2, 4, 8, -}. The
+// products by 2, 4 and 8 are exact, so fused or not they round as the template.
+#define XFEAT_WO01(R) "fadd " R(6) ", " R(1) ", " R(2) "\n"  /* s12 */
+#define XFEAT_WO02(R) "fsub " R(1) ", " R(1) ", " R(2) "\n"  /* d12 */
+#define XFEAT_WO03(R) "fadd " R(7) ", " R(3) ", " R(4) "\n"  /* s34 */
+#define XFEAT_WO04(R) "fsub " R(3) ", " R(3) ", " R(4) "\n"  /* d34 */
+#define XFEAT_WO05(R) "fadd " R(0) ", " R(0) ", " R(6) "\n"  /* m0 + s12 */
+#define XFEAT_WO06(R) "fmul " R(2) ", " R(3) ", v31.s[2]\n"  /* 8 d34 */
+#define XFEAT_WO07(R) "fadd " R(0) ", " R(0) ", " R(7) "\n"  /* y0 */
+#define XFEAT_WO08(R) "fadd " R(2) ", " R(1) ", " R(2) "\n"  /* d12 + 8 d34 */
+#define XFEAT_WO09(R) "fmla " R(1) ", " R(3) ", v31.s[0]\n"  /* y1 */
+#define XFEAT_WO10(R) "fmla " R(6) ", " R(7) ", v31.s[1]\n"  /* y2 */
+#define XFEAT_WO11(R) "fadd " R(2) ", " R(2) ", " R(5) "\n"  /* y3 */
+// + bias (v30), clamp to v28..v29.
+#define XFEAT_WO12(R) "fadd " R(0) ", " R(0) ", v30.4s\n fadd " R(1) ", " R(1) ", v30.4s\n"
+#define XFEAT_WO13(R) "fadd " R(6) ", " R(6) ", v30.4s\n fadd " R(2) ", " R(2) ", v30.4s\n"
+#define XFEAT_WO14(R) "fmax " R(0) ", " R(0) ", v28.4s\n fmax " R(1) ", " R(1) ", v28.4s\n"
+#define XFEAT_WO15(R) "fmax " R(6) ", " R(6) ", v28.4s\n fmax " R(2) ", " R(2) ", v28.4s\n"
+#define XFEAT_WO16(R) "fmin " R(0) ", " R(0) ", v29.4s\n fmin " R(1) ", " R(1) ", v29.4s\n"
+#define XFEAT_WO17(R) "fmin " R(6) ", " R(6) ", v29.4s\n fmin " R(2) ", " R(2) ", v29.4s\n"
+#define XFEAT_WO_1D(P) \
+  P(XFEAT_WO01) P(XFEAT_WO02) P(XFEAT_WO03) P(XFEAT_WO04) P(XFEAT_WO05) P(XFEAT_WO06) P(XFEAT_WO07) P(XFEAT_WO08) \
+  P(XFEAT_WO09) P(XFEAT_WO10) P(XFEAT_WO11)
+#define XFEAT_WO_CLAMP(P) P(XFEAT_WO12) P(XFEAT_WO13) P(XFEAT_WO14) P(XFEAT_WO15) P(XFEAT_WO16) P(XFEAT_WO17)
+// Four register sets: A v0-v7, B v16-v23, C v8-v15, D the ones A and B free (v3 v4 v5 v7 v19 v20
+// v21 v23).
+#define XFEAT_OA(n) "v" #n ".4s"
+#define XFEAT_OB(n) XFEAT_OB_##n
+#define XFEAT_OB_0 "v16.4s"
+#define XFEAT_OB_1 "v17.4s"
+#define XFEAT_OB_2 "v18.4s"
+#define XFEAT_OB_3 "v19.4s"
+#define XFEAT_OB_4 "v20.4s"
+#define XFEAT_OB_5 "v21.4s"
+#define XFEAT_OB_6 "v22.4s"
+#define XFEAT_OB_7 "v23.4s"
+#define XFEAT_OC(n) XFEAT_OC_##n
+#define XFEAT_OC_0 "v8.4s"
+#define XFEAT_OC_1 "v9.4s"
+#define XFEAT_OC_2 "v10.4s"
+#define XFEAT_OC_3 "v11.4s"
+#define XFEAT_OC_4 "v12.4s"
+#define XFEAT_OC_5 "v13.4s"
+#define XFEAT_OC_6 "v14.4s"
+#define XFEAT_OC_7 "v15.4s"
+#define XFEAT_OD(n) XFEAT_OD_##n
+#define XFEAT_OD_0 "v3.4s"
+#define XFEAT_OD_1 "v4.4s"
+#define XFEAT_OD_2 "v5.4s"
+#define XFEAT_OD_3 "v7.4s"
+#define XFEAT_OD_4 "v19.4s"
+#define XFEAT_OD_5 "v20.4s"
+#define XFEAT_OD_6 "v21.4s"
+#define XFEAT_OD_7 "v23.4s"
+#define XFEAT_WO_AB(I) I(XFEAT_OA) I(XFEAT_OB)
+#define XFEAT_WO_CD(I) I(XFEAT_OC) I(XFEAT_OD)
+// Row r of the result (y[r][0..3]: one vector per tile column, a lane per tile) transposed into the
+// 4 tiles' row r and stored at dst (4 contiguous vectors); temporaries T0-T3, results in S0-S3.
+#define XFEAT_WO_ROW(Y0, Y1, Y2, Y3, T0, T1, T2, T3, S0, S1, S2, S3)                                \
+  "trn1 v" T0 ".4s, v" Y0 ".4s, v" Y1 ".4s\n trn2 v" T1 ".4s, v" Y0 ".4s, v" Y1 ".4s\n"             \
+  "trn1 v" T2 ".4s, v" Y2 ".4s, v" Y3 ".4s\n trn2 v" T3 ".4s, v" Y2 ".4s, v" Y3 ".4s\n"             \
+  "trn1 v" S0 ".2d, v" T0 ".2d, v" T2 ".2d\n trn1 v" S1 ".2d, v" T1 ".2d, v" T3 ".2d\n"             \
+  "trn2 v" S2 ".2d, v" T0 ".2d, v" T2 ".2d\n trn2 v" S3 ".2d, v" T1 ".2d, v" T3 ".2d\n"             \
+  "stp q" S0 ", q" S1 ", [%[dst]]\n stp q" S2 ", q" S3 ", [%[dst], #32]\n add %[dst], %[dst], %[ds]\n"
+
+// One output channel of a group of 4 tiles, in assembly (GCC's schedule puts the loads and stores
+// behind the arithmetic, where the in-order A53 stalls on them): m at M[0][0][0] of the channel and
+// group (M[36][8][12]); k = {2, 4, 8, -, bias, out_min, out_max, -}; the 4 output rows of the 4
+// tiles to dst + r * dst_bytes, 4 contiguous vectors each. Row pass (M A, two rows a step, into
+// t on the stack), then the column pass of the 4 columns, two at a time, all in registers for the
+// transposes.
+void transform_output_group(const float* m, const float* k, float* dst, ptrdiff_t dst_bytes) {
+  alignas(16) float t[kInputTile * kTile * 4];  // [row][col][4 tiles]
+  float* tp = t;
+  int n;
+  asm volatile(
+      "ldp q31, q24, [%[k]]\n mov %w[n], #3\n"
+      "dup v30.4s, v24.s[0]\n dup v28.4s, v24.s[1]\n dup v29.4s, v24.s[2]\n"
+      "1:\n"
+      "ldr q0, [%[m]]\n ldr q1, [%[m], #384]\n ldr q2, [%[m], #768]\n"
+      "ldr q3, [%[m], #1152]\n ldr q4, [%[m], #1536]\n ldr q5, [%[m], #1920]\n"
+      "ldr q16, [%[m], #2304]\n ldr q17, [%[m], #2688]\n ldr q18, [%[m], #3072]\n"
+      "ldr q19, [%[m], #3456]\n ldr q20, [%[m], #3840]\n ldr q21, [%[m], #4224]\n"
+      "add %[m], %[m], #2304\n add %[m], %[m], #2304\n subs %w[n], %w[n], #1\n"
+      XFEAT_WO_1D(XFEAT_WO_AB)
+      "stp q0, q1, [%[t]]\n stp q6, q2, [%[t], #32]\n stp q16, q17, [%[t], #64]\n stp q22, q18, [%[t], #96]\n"
+      "add %[t], %[t], #128\n b.ne 1b\n"
+      "sub %[t], %[t], #384\n"
+      // Columns 0 and 1, then 2 and 3: t[0..5][c].
+      "ldr q0, [%[t]]\n ldr q1, [%[t], #64]\n ldr q2, [%[t], #128]\n"
+      "ldr q3, [%[t], #192]\n ldr q4, [%[t], #256]\n ldr q5, [%[t], #320]\n"
+      "ldr q16, [%[t], #16]\n ldr q17, [%[t], #80]\n ldr q18, [%[t], #144]\n"
+      "ldr q19, [%[t], #208]\n ldr q20, [%[t], #272]\n ldr q21, [%[t], #336]\n"
+      XFEAT_WO_1D(XFEAT_WO_AB) XFEAT_WO_CLAMP(XFEAT_WO_AB)
+      "ldr q8, [%[t], #32]\n ldr q9, [%[t], #96]\n ldr q10, [%[t], #160]\n"
+      "ldr q11, [%[t], #224]\n ldr q12, [%[t], #288]\n ldr q13, [%[t], #352]\n"
+      "ldr q3, [%[t], #48]\n ldr q4, [%[t], #112]\n ldr q5, [%[t], #176]\n"
+      "ldr q7, [%[t], #240]\n ldr q19, [%[t], #304]\n ldr q20, [%[t], #368]\n"
+      XFEAT_WO_1D(XFEAT_WO_CD) XFEAT_WO_CLAMP(XFEAT_WO_CD)
+      // y[r][c] of columns A, B, C, D: row 0 in v0 v16 v8 v3, 1 in v1 v17 v9 v4, 2 in v6 v22 v14
+      // v21, 3 in v2 v18 v10 v5.
+      XFEAT_WO_ROW("0", "16", "8", "3", "24", "25", "26", "27", "11", "12", "13", "15")
+      XFEAT_WO_ROW("1", "17", "9", "4", "7", "19", "20", "23", "0", "16", "8", "3")
+      XFEAT_WO_ROW("6", "22", "14", "21", "24", "25", "26", "27", "11", "12", "13", "15")
+      XFEAT_WO_ROW("2", "18", "10", "5", "7", "19", "20", "23", "0", "16", "8", "3")
+      : [m] "+r"(m), [t] "+r"(tp), [dst] "+r"(dst), [n] "=&r"(n)
+      : [k] "r"(k), [ds] "r"(dst_bytes)
+      : "cc", "memory", "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11", "v12", "v13",
+        "v14", "v15", "v16", "v17", "v18", "v19", "v20", "v21", "v22", "v23", "v24", "v25", "v26", "v27", "v28",
+        "v29", "v30", "v31");
+}
+
+#undef XFEAT_WO01
+#undef XFEAT_WO02
+#undef XFEAT_WO03
+#undef XFEAT_WO04
+#undef XFEAT_WO05
+#undef XFEAT_WO06
+#undef XFEAT_WO07
+#undef XFEAT_WO08
+#undef XFEAT_WO09
+#undef XFEAT_WO10
+#undef XFEAT_WO11
+#undef XFEAT_WO12
+#undef XFEAT_WO13
+#undef XFEAT_WO14
+#undef XFEAT_WO15
+#undef XFEAT_WO16
+#undef XFEAT_WO17
+#undef XFEAT_WO_1D
+#undef XFEAT_WO_CLAMP
+#undef XFEAT_OA
+#undef XFEAT_OB
+#undef XFEAT_OC
+#undef XFEAT_OD
+#undef XFEAT_OB_0
+#undef XFEAT_OB_1
+#undef XFEAT_OB_2
+#undef XFEAT_OB_3
+#undef XFEAT_OB_4
+#undef XFEAT_OB_5
+#undef XFEAT_OB_6
+#undef XFEAT_OB_7
+#undef XFEAT_OC_0
+#undef XFEAT_OC_1
+#undef XFEAT_OC_2
+#undef XFEAT_OC_3
+#undef XFEAT_OC_4
+#undef XFEAT_OC_5
+#undef XFEAT_OC_6
+#undef XFEAT_OC_7
+#undef XFEAT_OD_0
+#undef XFEAT_OD_1
+#undef XFEAT_OD_2
+#undef XFEAT_OD_3
+#undef XFEAT_OD_4
+#undef XFEAT_OD_5
+#undef XFEAT_OD_6
+#undef XFEAT_OD_7
+#undef XFEAT_WO_AB
+#undef XFEAT_WO_CD
+#undef XFEAT_WO_ROW
+
+// Output channel j of the block: Y = A^T (M A) + bias, clamped, into its plane `out`. A group of 4
+// consecutive tiles of one tile row, all inside, is stored in place; others through a stack copy,
+// only their pixels inside the image.
+void transform_output(const float* m, int j, float bias, int h, int w, const TileBlock& b, float* out, float out_min,
+                      float out_max) {
+  alignas(16) const float k[8] = {2.0f, 4.0f, 8.0f, 0.0f, bias, out_min, out_max, 0.0f};
+  for (int i0 = 0; i0 < b.tiles; i0 += 4) {
+    const int tiles = std::min(4, b.tiles - i0);
     bool inside = tiles == 4 && b.oy[i0] + kTile <= h && b.ox[i0 + 3] + kTile <= w;
     for (int i = 1; i < 4; ++i) inside = inside && b.oy[i0 + i] == b.oy[i0] && b.ox[i0 + i] == b.ox[i0] + i * kTile;
-    for (int k = 0; k < NC; ++k) {
-      for (int r = 0; r < kTile; ++r) {
-        // Transpose: lane i of y[r][c] is tile i's column c.
-        const float32x4_t a01 = vtrn1q_f32(y[k][r][0], y[k][r][1]), b01 = vtrn2q_f32(y[k][r][0], y[k][r][1]);
-        const float32x4_t a23 = vtrn1q_f32(y[k][r][2], y[k][r][3]), b23 = vtrn2q_f32(y[k][r][2], y[k][r][3]);
-        const float32x4_t tile_cols[4] = {
-            vreinterpretq_f32_f64(vtrn1q_f64(vreinterpretq_f64_f32(a01), vreinterpretq_f64_f32(a23))),
-            vreinterpretq_f32_f64(vtrn1q_f64(vreinterpretq_f64_f32(b01), vreinterpretq_f64_f32(b23))),
-            vreinterpretq_f32_f64(vtrn2q_f64(vreinterpretq_f64_f32(a01), vreinterpretq_f64_f32(a23))),
-            vreinterpretq_f32_f64(vtrn2q_f64(vreinterpretq_f64_f32(b01), vreinterpretq_f64_f32(b23)))};
-        if (inside) {
-          float* dst = out + k * plane + static_cast<size_t>(b.oy[i0] + r) * w + b.ox[i0];
-          for (int i = 0; i < 4; ++i) vst1q_f32(dst + kTile * i, tile_cols[i]);
-          continue;
-        }
-        for (int i = 0; i < tiles; ++i) {
-          const int oy = b.oy[i0 + i] + r, ox = b.ox[i0 + i];
-          if (oy >= h) continue;
-          float* dst = out + k * plane + static_cast<size_t>(oy) * w;
-          if (ox + kTile <= w) {
-            vst1q_f32(dst + ox, tile_cols[i]);
-          } else {
-            float lanes[4];
-            vst1q_f32(lanes, tile_cols[i]);
-            for (int c = 0; ox + c < w; ++c) dst[ox + c] = lanes[c];
-          }
+    const float* mg = m + j * kBlockTiles + i0;
+    if (inside) {
+      transform_output_group(mg, k, out + static_cast<size_t>(b.oy[i0]) * w + b.ox[i0],
+                             static_cast<ptrdiff_t>(w) * sizeof(float));
+      continue;
+    }
+    alignas(16) float rows[kTile][4][kTile];  // [row][tile][col]
+    transform_output_group(mg, k, &rows[0][0][0], sizeof(rows[0]));
+    for (int r = 0; r < kTile; ++r) {
+      for (int i = 0; i < tiles; ++i) {
+        const int oy = b.oy[i0 + i] + r, ox = b.ox[i0 + i];
+        if (oy >= h) continue;
+        float* dst = out + static_cast<size_t>(oy) * w + ox;
+        if (ox + kTile <= w) {
+          vst1q_f32(dst, vld1q_f32(rows[r][i]));
+        } else {
+          for (int c = 0; ox + c < w; ++c) dst[c] = rows[r][i][c];
         }
       }
     }
@@ -432,10 +564,8 @@ void f32_conv3x3s1p1_wino4x4__neon_8x12(int in_c, int h, int w, const float* in,
       else if (b.tiles4 == 8) multiply<8>(in_c, u, v, m);
       else multiply<4>(in_c, u, v, m);
       const int channels = std::min(kBlockChannels, out_c - oc0);
-      int j = 0;
-      for (; j + 2 <= channels; j += 2)
-        transform_output<2>(m, j, bias + oc0 + j, h, w, b, out + (oc0 + j) * plane, plane, out_min, out_max);
-      if (j < channels) transform_output<1>(m, j, bias + oc0 + j, h, w, b, out + (oc0 + j) * plane, plane, out_min, out_max);
+      for (int j = 0; j < channels; ++j)
+        transform_output(m, j, bias[oc0 + j], h, w, b, out + (oc0 + j) * plane, out_min, out_max);
     }
   }
 }
