@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cassert>
+#if defined(__aarch64__)
+#include <arm_neon.h>
+#endif
 
 namespace xfeat {
 
@@ -22,6 +25,33 @@ bool is_window_maximum(const float* heat, int w, int h, int x, int y) {
   return true;
 }
 
+// The first x' >= x with row[x'] > threshold, else w. Most pixels of a softmax heatmap are below
+// the threshold: on aarch64, 16 at a time are tested first, in assembly (GCC's code for the block
+// test, and the scalar compare-and-branch per pixel, estimate 2-3x slower on the A53 model).
+int next_above(const float* row, int x, int w, float threshold) {
+#if defined(__aarch64__)
+  if (int blocks = (w - x) / 16; blocks > 0) {
+    const float* p = row + x;
+    const float32x4_t t = vdupq_n_f32(threshold);
+    asm volatile(
+        "1:\n"
+        "ldp q0, q1, [%[p]]\n ldp q2, q3, [%[p], #32]\n"
+        "fcmgt v0.4s, v0.4s, %[t].4s\n fcmgt v1.4s, v1.4s, %[t].4s\n"
+        "fcmgt v2.4s, v2.4s, %[t].4s\n fcmgt v3.4s, v3.4s, %[t].4s\n"
+        "orr v0.16b, v0.16b, v1.16b\n orr v2.16b, v2.16b, v3.16b\n orr v0.16b, v0.16b, v2.16b\n"
+        "umaxv s0, v0.4s\n fmov w9, s0\n cbnz w9, 2f\n"
+        "add %[p], %[p], #64\n subs %w[blocks], %w[blocks], #1\n b.ne 1b\n"
+        "2:\n"
+        : [p] "+r"(p), [blocks] "+r"(blocks)
+        : [t] "w"(t)
+        : "cc", "memory", "x9", "v0", "v1", "v2", "v3");
+    x = static_cast<int>(p - row);
+  }
+#endif
+  while (x < w && !(row[x] > threshold)) ++x;  // NaN is not above: skipped, as a NaN pixel
+  return x;
+}
+
 }  // namespace
 
 PeakCandidates find_peak_candidates(const float* heat, int w, int h, float threshold, int y_begin, int y_end,
@@ -30,8 +60,8 @@ PeakCandidates find_peak_candidates(const float* heat, int w, int h, float thres
   PeakCandidates result;
   for (int y = y_begin; y < y_end; ++y) {
     const float* row = heat + y * w;
-    for (int x = 0; x < w; ++x) {
-      if (!(row[x] > threshold) || !is_window_maximum(heat, w, h, x, y)) continue;
+    for (int x = next_above(row, 0, w, threshold); x < w; x = next_above(row, x + 1, w, threshold)) {
+      if (!is_window_maximum(heat, w, h, x, y)) continue;
       if (result.stored < capacity) pixel_index[result.stored++] = y * w + x;
       ++result.found;
     }
