@@ -75,7 +75,9 @@ Status ImagePyramid::build(const image::GrayView& frame, ThreadPool* pool) {
     if (l == 0) {
       parallel_for_or_inline(pool, h, kRowGrain, [&](int begin, int end) {
         for (int y = begin; y < end; ++y)
-          kernels::u8_to_f32__generic(1, w, frame.row(y), frame.stride_bytes, 1.0f, origin + static_cast<ptrdiff_t>(y) * p.stride);
+          // Grey levels as floats, undivided: a plain conversion (the extractor's u8_to_f32 kernel
+          // divides, which at a divisor of 1 gives the same values at 4x the estimated A53 cycles).
+          std::copy_n(frame.row(y), w, origin + static_cast<ptrdiff_t>(y) * p.stride);
       });
     } else {
       const kernels::LkPlane& above = planes_[l - 1];
