@@ -83,8 +83,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     x86/f32_conv3x3s2p1__avx512f_8x32.cc)
   target_sources(xfeat_kernels PRIVATE ${_xfeat_avx512_kernels})
   # GCC 12's avx512fintrin.h initialises _mm512_undefined_ps() from itself, which
-  # -Wmaybe-uninitialized reports in every _mm512_max_ps/_mm512_min_ps (GCC bug 105593, fixed in 13).
-  set_source_files_properties(${_xfeat_avx512_kernels} PROPERTIES COMPILE_OPTIONS "-mavx512f;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
+  # -Wmaybe-uninitialized reports in every _mm512_max_ps/_mm512_min_ps, and -Wuninitialized where
+  # they are inlined into a loop (GCC bug 105593, fixed in 13).
+  set_source_files_properties(${_xfeat_avx512_kernels} PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized;-Wno-uninitialized>")
   # Bit-exact with the generic resize, which x86-64's baseline builds without FMA: nothing fused.
   set_property(SOURCE x86/f32_resize_bilinear__avx512f_x16.cc APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 endif()
