@@ -49,14 +49,10 @@ double block_sum(const float* in, int count, double mean) {
 
 void f32_instance_norm_partials__neon_x16(int pixels, const float* in, const double* mean, int block_begin,
                                           int block_end, double* partials) {
-  assert(pixels > 0 && in != nullptr && partials != nullptr);
-  assert(0 <= block_begin && block_begin <= block_end && block_end <= instance_norm_blocks(pixels));
-  for (int b = block_begin; b < block_end; ++b) {
-    const int begin = b * kInstanceNormBlock;
-    const int count = begin + kInstanceNormBlock < pixels ? kInstanceNormBlock : pixels - begin;
-    partials[b - block_begin] =
-        mean == nullptr ? block_sum<false>(in + begin, count, 0.0) : block_sum<true>(in + begin, count, *mean);
-  }
+  instance_norm_partials_blocks(pixels, in, mean, block_begin, block_end, partials,
+                                [](const float* x, int count, const double* m) {
+                                  return m == nullptr ? block_sum<false>(x, count, 0.0) : block_sum<true>(x, count, *m);
+                                });
 }
 
 }  // namespace xfeat::kernels

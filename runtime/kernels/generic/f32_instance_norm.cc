@@ -16,22 +16,19 @@ namespace xfeat::kernels {
 
 void f32_instance_norm_partials__generic(int pixels, const float* in, const double* mean, int block_begin,
                                          int block_end, double* partials) {
-  assert(pixels > 0 && in != nullptr && partials != nullptr);
-  assert(0 <= block_begin && block_begin <= block_end && block_end <= instance_norm_blocks(pixels));
-  for (int b = block_begin; b < block_end; ++b) {
-    const int begin = b * kInstanceNormBlock;
-    const int end = begin + kInstanceNormBlock < pixels ? begin + kInstanceNormBlock : pixels;
-    double sum = 0.0;
-    if (mean == nullptr) {
-      for (int p = begin; p < end; ++p) sum += in[p];
-    } else {
-      for (int p = begin; p < end; ++p) {
-        const double d = in[p] - *mean;
-        sum += d * d;
-      }
-    }
-    partials[b - block_begin] = sum;
-  }
+  instance_norm_partials_blocks(pixels, in, mean, block_begin, block_end, partials,
+                                [](const float* x, int count, const double* m) {
+                                  double sum = 0.0;
+                                  if (m == nullptr) {
+                                    for (int p = 0; p < count; ++p) sum += x[p];
+                                  } else {
+                                    for (int p = 0; p < count; ++p) {
+                                      const double d = x[p] - *m;
+                                      sum += d * d;
+                                    }
+                                  }
+                                  return sum;
+                                });
 }
 
 double instance_norm_total(int blocks, const double* partials) {

@@ -6,6 +6,7 @@
 // result (ReLU is out_min = 0, no activation is -inf/+inf).
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 
@@ -88,6 +89,20 @@ double instance_norm_inv_std(double squares, int pixels, float eps);
 // out may alias in.
 void f32_instance_norm_apply__generic(const float* in, double mean, double inv_std, float* out, int pixel_begin,
                                       int pixel_end);
+// The blocks [block_begin, block_end) of a partials pass (step 1 or 3) with one variant's block
+// sum: block_sum(first pixel, pixel count, mean) is the sum of the block's x when mean is nullptr,
+// else of its (x - *mean)^2. Every f32_instance_norm_partials variant is this loop.
+template <class BlockSum>
+inline void instance_norm_partials_blocks(int pixels, const float* in, const double* mean, int block_begin,
+                                          int block_end, double* partials, BlockSum&& block_sum) {
+  assert(pixels > 0 && in != nullptr && partials != nullptr);
+  assert(0 <= block_begin && block_begin <= block_end && block_end <= instance_norm_blocks(pixels));
+  for (int b = block_begin; b < block_end; ++b) {
+    const int begin = b * kInstanceNormBlock;
+    const int count = begin + kInstanceNormBlock < pixels ? kInstanceNormBlock : pixels - begin;
+    partials[b - block_begin] = block_sum(in + begin, count, mean);
+  }
+}
 // Steps 1-5 on each of c whole planes with one variant's passes: what every f32_instance_norm
 // variant's one-call kernel is, so that it agrees with the graph's split bit for bit.
 using InstanceNormPartialsFn = void (*)(int pixels, const float* in, const double* mean, int block_begin,
