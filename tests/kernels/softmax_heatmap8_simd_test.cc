@@ -1,20 +1,35 @@
-// f32_softmax_heatmap8__neon_rr2_p5_x4 against the generic kernel (aarch64 only): every cell tail
-// (w % 4), logits far apart (exp underflow, the max subtraction) and the XFeat 44x60 cell grid.
-// Tolerance (kernels_neon.h): 1e-6 relative, plus FLT_MIN where the polynomial flushes to 0.
+// This target's SIMD softmax heatmap against the generic kernel: f32_softmax_heatmap8__neon_rr2_p5_x4
+// on aarch64, f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16 on x86-64 (skipped without
+// AVX-512F). Every cell tail of either (w % 4, w % 16), logits far apart (exp underflow, the max
+// subtraction) and the XFeat 44x60 cell grid, in two row ranges. Tolerance (kernels_neon.h,
+// kernels_avx512.h): 1e-6 relative, plus FLT_MIN where results are subnormal or flushed to 0.
 #include <gtest/gtest.h>
 
 #include <cfloat>
 #include <random>
 #include <vector>
 
-#include "runtime/kernels/arm/kernels_neon.h"
 #include "runtime/kernels/generic/kernels.h"
 #include "tests/kernels/kernel_test_data.h"
+#if defined(__aarch64__)
+#include "runtime/kernels/arm/kernels_neon.h"
+#else
+#include "runtime/kernels/isa_support.h"
+#include "runtime/kernels/x86/kernels_avx512.h"
+#endif
 
 namespace xfeat::kernels {
 namespace {
 
 using namespace xfeat::kernels::testing;
+
+#if defined(__aarch64__)
+constexpr auto kSimd = &f32_softmax_heatmap8__neon_rr2_p5_x4;
+bool simd_available() { return true; }
+#else
+constexpr auto kSimd = &f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16;
+bool simd_available() { return cpu_runs_isa("avx512"); }
+#endif
 
 constexpr int kLogits = 65;
 
@@ -26,8 +41,8 @@ void compare(int h, int w, float range, uint32_t seed) {
   GuardedBuffer got(static_cast<size_t>(64) * h * w, kOutputGuard);
   f32_softmax_heatmap8__generic(h, w, logits.data(), expected.data(), 0, h);
   // In two row ranges (the graph's row split), the first possibly empty.
-  f32_softmax_heatmap8__neon_rr2_p5_x4(h, w, logits.data(), got.data(), 0, h / 2);
-  f32_softmax_heatmap8__neon_rr2_p5_x4(h, w, logits.data(), got.data(), h / 2, h);
+  kSimd(h, w, logits.data(), got.data(), 0, h / 2);
+  kSimd(h, w, logits.data(), got.data(), h / 2, h);
   ASSERT_TRUE(got.guards_intact()) << "h=" << h << " w=" << w << " range=" << range << " seed=" << seed;
   for (size_t i = 0; i < got.size(); ++i) {
     ASSERT_NEAR(got[i], expected[i], 1e-6 * expected[i] + FLT_MIN)
@@ -36,9 +51,10 @@ void compare(int h, int w, float range, uint32_t seed) {
   }
 }
 
-TEST(F32SoftmaxHeatmap8Neon, AllCellTails) {
+TEST(F32SoftmaxHeatmap8Simd, AllCellTails) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
   for (int h : {1, 2, 3, 7}) {
-    for (int w : {1, 2, 3, 4, 5, 6, 7, 8, 13}) {
+    for (int w : {1, 2, 3, 4, 5, 6, 7, 8, 13, 15, 16, 17, 31, 32, 33, 60}) {
       for (float range : {1.0f, 10.0f, 100.0f}) {
         compare(h, w, range, kSeed);
         if (::testing::Test::HasFatalFailure()) return;
@@ -47,7 +63,8 @@ TEST(F32SoftmaxHeatmap8Neon, AllCellTails) {
   }
 }
 
-TEST(F32SoftmaxHeatmap8Neon, XFeatCellGrid) {
+TEST(F32SoftmaxHeatmap8Simd, XFeatCellGrid) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
   compare(44, 60, 8.0f, kSeed);
   compare(44, 60, 100.0f, kSeed + 1);
 }
