@@ -29,11 +29,11 @@ xfeat_add_test(test_kernels_winograd SOURCES winograd_test.cc LIBS xfeat_kernels
 # AVX-512F). Cross builds run it under qemu-aarch64.
 set(_simd_tests blocked_conv_test.cc)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
-  list(APPEND _simd_tests neon_elementwise_test.cc neon_instance_norm_test.cc neon_l2norm_channels_test.cc
+  list(APPEND _simd_tests neon_elementwise_test.cc instance_norm_simd_test.cc neon_l2norm_channels_test.cc
     neon_linear_test.cc neon_lk_test.cc neon_resize_bilinear_test.cc
     softmax_heatmap8_simd_test.cc)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  list(APPEND _simd_tests avx512_instance_norm_test.cc avx512_resize_bilinear_test.cc
+  list(APPEND _simd_tests instance_norm_simd_test.cc avx512_resize_bilinear_test.cc
     avx512_space_to_depth8_test.cc softmax_heatmap8_simd_test.cc)
 endif()
 xfeat_add_test(test_kernels_simd

@@ -1,7 +1,8 @@
-// f32_instance_norm__neon_x16 and its passes against the generic ones (aarch64 only), to the
-// tolerance of kernels_neon.h: block sums within 1e-12 of their terms' magnitude, the apply pass
-// bit for bit, outputs within 1 ulp; and the whole-plane call with the same bits as the passes
-// split over blocks and pixel ranges (the graph's split at any thread count).
+// This target's SIMD instance norm and its passes against the generic ones: f32_instance_norm__neon_x16
+// on aarch64, f32_instance_norm__avx512f_x32 on x86-64 (skipped without AVX-512F), to the tolerance
+// of kernels_neon.h / kernels_avx512.h: block sums within 1e-12 of their terms' magnitude, the
+// apply pass bit for bit, outputs within 1 ulp; and the whole-plane call with the same bits as the
+// passes split over blocks and pixel ranges (the graph's split at any thread count).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,12 +12,31 @@
 #include <random>
 #include <vector>
 
-#include "runtime/kernels/arm/kernels_neon.h"
 #include "runtime/kernels/generic/kernels.h"
 #include "tests/kernels/kernel_test_data.h"
+#if defined(__aarch64__)
+#include "runtime/kernels/arm/kernels_neon.h"
+#else
+#include "runtime/kernels/isa_support.h"
+#include "runtime/kernels/x86/kernels_avx512.h"
+#endif
 
 namespace xfeat::kernels {
 namespace {
+
+#if defined(__aarch64__)
+constexpr const char* kSimd = "neon";
+constexpr auto kSimdPartials = &f32_instance_norm_partials__neon_x16;
+constexpr auto kSimdApply = &f32_instance_norm_apply__neon_x16;
+constexpr auto kSimdNorm = &f32_instance_norm__neon_x16;
+bool simd_available() { return true; }
+#else
+constexpr const char* kSimd = "avx512";
+constexpr auto kSimdPartials = &f32_instance_norm_partials__avx512f_x32;
+constexpr auto kSimdApply = &f32_instance_norm_apply__avx512f_x32;
+constexpr auto kSimdNorm = &f32_instance_norm__avx512f_x32;
+bool simd_available() { return cpu_runs_isa("avx512"); }
+#endif
 
 using namespace xfeat::kernels::testing;
 
@@ -29,10 +49,11 @@ float ulp(float v) {
   return std::nextafter(a, std::numeric_limits<float>::infinity()) - a;
 }
 
-// Plane sizes: tails of the 16-pixel loop, block boundaries, XFeat's frame plane.
-const int kPixelCounts[] = {1, 7, 15, 16, 17, 33, 1023, 1024, 1025, 3 * 1024 + 5, 352 * 480};
+// Plane sizes: tails of the 16-pixel (NEON) and 32-pixel (AVX-512) loops, block boundaries, XFeat's frame plane.
+const int kPixelCounts[] = {1, 7, 15, 16, 17, 31, 32, 33, 47, 1023, 1024, 1025, 3 * 1024 + 5, 352 * 480};
 
-TEST(F32InstanceNormNeon, PartialsWithinTolerance) {
+TEST(F32InstanceNormSimd, PartialsWithinTolerance) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   for (int pixels : kPixelCounts) {
     GuardedBuffer in(pixels);
@@ -42,29 +63,30 @@ TEST(F32InstanceNormNeon, PartialsWithinTolerance) {
     const double mean = 0.6;
     for (const double* m : {static_cast<const double*>(nullptr), &mean}) {
       f32_instance_norm_partials__generic(pixels, in.data(), m, 0, blocks, expected.data());
-      f32_instance_norm_partials__neon_x16(pixels, in.data(), m, 0, blocks, got.data());
+      kSimdPartials(pixels, in.data(), m, 0, blocks, got.data());
       for (int b = 0; b < blocks; ++b) {
         double magnitude = 0.0;
         for (int p = b * kInstanceNormBlock; p < std::min(pixels, (b + 1) * kInstanceNormBlock); ++p)
           magnitude += m ? (in[p] - *m) * (in[p] - *m) : std::fabs(in[p]);
         ASSERT_LE(std::fabs(got[b] - expected[b]), 1e-12 * magnitude)
-            << "pixels=" << pixels << " block " << b << (m ? " squares" : " sums") << ": neon " << got[b]
+            << "pixels=" << pixels << " block " << b << (m ? " squares" : " sums") << ": " << kSimd << " " << got[b]
             << " generic " << expected[b];
       }
     }
   }
 }
 
-TEST(F32InstanceNormNeon, ApplyBitExactOnRanges) {
+TEST(F32InstanceNormSimd, ApplyBitExactOnRanges) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   constexpr int kPixels = 1000;
   GuardedBuffer in(kPixels);
   fill_uniform(in.data(), kPixels, -3.0f, 5.0f, rng);
   for (int begin : {0, 1, 5, 16}) {
-    for (int end : {begin, begin + 1, begin + 15, begin + 16, begin + 17, 999, kPixels}) {
+    for (int end : {begin, begin + 1, begin + 15, begin + 16, begin + 17, begin + 33, 999, kPixels}) {
       GuardedBuffer expected(kPixels, kOutputGuard), got(kPixels, kOutputGuard);
       f32_instance_norm_apply__generic(in.data(), 0.7, 1.9, expected.data(), begin, end);
-      f32_instance_norm_apply__neon_x16(in.data(), 0.7, 1.9, got.data(), begin, end);
+      kSimdApply(in.data(), 0.7, 1.9, got.data(), begin, end);
       ASSERT_TRUE(got.guards_intact()) << begin << ".." << end;
       for (int p = 0; p < kPixels; ++p)
         ASSERT_TRUE(same_bits(got[p], expected[p])) << begin << ".." << end << " at " << p;
@@ -72,7 +94,8 @@ TEST(F32InstanceNormNeon, ApplyBitExactOnRanges) {
   }
 }
 
-TEST(F32InstanceNormNeon, WithinOneUlpOfGeneric) {
+TEST(F32InstanceNormSimd, WithinOneUlpOfGeneric) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   for (int c : {1, 3}) {
     for (int pixels : kPixelCounts) {
@@ -81,11 +104,11 @@ TEST(F32InstanceNormNeon, WithinOneUlpOfGeneric) {
       fill_uniform(in.data(), n, 0.25f, 1.0f, rng);
       GuardedBuffer expected(n, kOutputGuard), got(n, kOutputGuard);
       f32_instance_norm__generic(c, pixels, in.data(), expected.data(), kEps);
-      f32_instance_norm__neon_x16(c, pixels, in.data(), got.data(), kEps);
+      kSimdNorm(c, pixels, in.data(), got.data(), kEps);
       ASSERT_TRUE(got.guards_intact()) << "c=" << c << " pixels=" << pixels;
       for (size_t i = 0; i < n; ++i)
         ASSERT_LE(std::fabs(got[i] - expected[i]), ulp(expected[i]))
-            << "c=" << c << " pixels=" << pixels << " at " << i << ": neon " << got[i] << " generic " << expected[i];
+            << "c=" << c << " pixels=" << pixels << " at " << i << ": " << kSimd << " " << got[i] << " generic " << expected[i];
     }
   }
 }
@@ -96,23 +119,24 @@ void split_passes(int pixels, const float* in, float* out, int parts) {
   std::vector<double> partials(blocks);
   auto sums = [&](const double* mean) {
     for (int part = 0; part < parts; ++part)
-      f32_instance_norm_partials__neon_x16(pixels, in, mean, blocks * part / parts, blocks * (part + 1) / parts,
+      kSimdPartials(pixels, in, mean, blocks * part / parts, blocks * (part + 1) / parts,
                                           partials.data() + blocks * part / parts);
     return instance_norm_total(blocks, partials.data());
   };
   const double mean = sums(nullptr) / pixels;
   const double inv_std = instance_norm_inv_std(sums(&mean), pixels, kEps);
   for (int part = 0; part < parts; ++part)
-    f32_instance_norm_apply__neon_x16(in, mean, inv_std, out, pixels * part / parts, pixels * (part + 1) / parts);
+    kSimdApply(in, mean, inv_std, out, pixels * part / parts, pixels * (part + 1) / parts);
 }
 
-TEST(F32InstanceNormNeon, SplitPassesSameBitsAsOneCall) {
+TEST(F32InstanceNormSimd, SplitPassesSameBitsAsOneCall) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   for (int pixels : {1025, 3 * 1024 + 5, 352 * 480}) {
     GuardedBuffer in(pixels);
     fill_uniform(in.data(), pixels, 0.25f, 1.0f, rng);
     GuardedBuffer whole(pixels, kOutputGuard);
-    f32_instance_norm__neon_x16(1, pixels, in.data(), whole.data(), kEps);
+    kSimdNorm(1, pixels, in.data(), whole.data(), kEps);
     for (int parts : {1, 2, 3, 4}) {
       GuardedBuffer split(pixels, kOutputGuard);
       split_passes(pixels, in.data(), split.data(), parts);
@@ -122,13 +146,14 @@ TEST(F32InstanceNormNeon, SplitPassesSameBitsAsOneCall) {
   }
 }
 
-TEST(F32InstanceNormNeon, InPlace) {
+TEST(F32InstanceNormSimd, InPlace) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   GuardedBuffer data(2 * 1031);
   fill_uniform(data.data(), data.size(), -1.0f, 2.0f, rng);
   GuardedBuffer separate(data.size(), kOutputGuard);
-  f32_instance_norm__neon_x16(2, 1031, data.data(), separate.data(), kEps);
-  f32_instance_norm__neon_x16(2, 1031, data.data(), data.data(), kEps);
+  kSimdNorm(2, 1031, data.data(), separate.data(), kEps);
+  kSimdNorm(2, 1031, data.data(), data.data(), kEps);
   for (size_t i = 0; i < data.size(); ++i) ASSERT_TRUE(same_bits(data[i], separate[i])) << "at " << i;
 }
 
