@@ -31,10 +31,10 @@ set(_simd_tests blocked_conv_test.cc)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   list(APPEND _simd_tests neon_elementwise_test.cc instance_norm_simd_test.cc neon_l2norm_channels_test.cc
     neon_linear_test.cc neon_lk_test.cc neon_resize_bilinear_test.cc
-    softmax_heatmap8_simd_test.cc)
+    softmax_heatmap8_simd_test.cc space_to_depth8_simd_test.cc)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   list(APPEND _simd_tests instance_norm_simd_test.cc avx512_resize_bilinear_test.cc
-    avx512_space_to_depth8_test.cc softmax_heatmap8_simd_test.cc)
+    space_to_depth8_simd_test.cc softmax_heatmap8_simd_test.cc)
 endif()
 xfeat_add_test(test_kernels_simd
   SOURCES ${_simd_tests}
