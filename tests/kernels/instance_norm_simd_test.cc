@@ -14,31 +14,17 @@
 
 #include "runtime/kernels/generic/kernels.h"
 #include "tests/kernels/kernel_test_data.h"
-#if defined(__aarch64__)
-#include "runtime/kernels/arm/kernels_neon.h"
-#else
-#include "runtime/kernels/isa_support.h"
-#include "runtime/kernels/x86/kernels_avx512.h"
-#endif
+#include "tests/kernels/simd_op_kernels.h"
 
 namespace xfeat::kernels {
 namespace {
 
-#if defined(__aarch64__)
-constexpr const char* kSimd = "neon";
-constexpr auto kSimdPartials = &f32_instance_norm_partials__neon_x16;
-constexpr auto kSimdApply = &f32_instance_norm_apply__neon_x16;
-constexpr auto kSimdNorm = &f32_instance_norm__neon_x16;
-bool simd_available() { return true; }
-#else
-constexpr const char* kSimd = "avx512";
-constexpr auto kSimdPartials = &f32_instance_norm_partials__avx512f_x32;
-constexpr auto kSimdApply = &f32_instance_norm_apply__avx512f_x32;
-constexpr auto kSimdNorm = &f32_instance_norm__avx512f_x32;
-bool simd_available() { return cpu_runs_isa("avx512"); }
-#endif
-
 using namespace xfeat::kernels::testing;
+
+constexpr const char* kSimd = SimdOpKernels::kIsa;
+constexpr auto kSimdPartials = SimdOpKernels::instance_norm_partials;
+constexpr auto kSimdApply = SimdOpKernels::instance_norm_apply;
+constexpr auto kSimdNorm = SimdOpKernels::instance_norm;
 
 constexpr float kEps = 1e-5f;
 
@@ -53,7 +39,7 @@ float ulp(float v) {
 const int kPixelCounts[] = {1, 7, 15, 16, 17, 31, 32, 33, 47, 1023, 1024, 1025, 3 * 1024 + 5, 352 * 480};
 
 TEST(F32InstanceNormSimd, PartialsWithinTolerance) {
-  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
+  if (!SimdOpKernels::available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   for (int pixels : kPixelCounts) {
     GuardedBuffer in(pixels);
@@ -77,7 +63,7 @@ TEST(F32InstanceNormSimd, PartialsWithinTolerance) {
 }
 
 TEST(F32InstanceNormSimd, ApplyBitExactOnRanges) {
-  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
+  if (!SimdOpKernels::available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   constexpr int kPixels = 1000;
   GuardedBuffer in(kPixels);
@@ -95,7 +81,7 @@ TEST(F32InstanceNormSimd, ApplyBitExactOnRanges) {
 }
 
 TEST(F32InstanceNormSimd, WithinOneUlpOfGeneric) {
-  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
+  if (!SimdOpKernels::available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   for (int c : {1, 3}) {
     for (int pixels : kPixelCounts) {
@@ -130,7 +116,7 @@ void split_passes(int pixels, const float* in, float* out, int parts) {
 }
 
 TEST(F32InstanceNormSimd, SplitPassesSameBitsAsOneCall) {
-  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
+  if (!SimdOpKernels::available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   for (int pixels : {1025, 3 * 1024 + 5, 352 * 480}) {
     GuardedBuffer in(pixels);
@@ -147,7 +133,7 @@ TEST(F32InstanceNormSimd, SplitPassesSameBitsAsOneCall) {
 }
 
 TEST(F32InstanceNormSimd, InPlace) {
-  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
+  if (!SimdOpKernels::available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   GuardedBuffer data(2 * 1031);
   fill_uniform(data.data(), data.size(), -1.0f, 2.0f, rng);

@@ -11,25 +11,14 @@
 
 #include "runtime/kernels/generic/kernels.h"
 #include "tests/kernels/kernel_test_data.h"
-#if defined(__aarch64__)
-#include "runtime/kernels/arm/kernels_neon.h"
-#else
-#include "runtime/kernels/isa_support.h"
-#include "runtime/kernels/x86/kernels_avx512.h"
-#endif
+#include "tests/kernels/simd_op_kernels.h"
 
 namespace xfeat::kernels {
 namespace {
 
 using namespace xfeat::kernels::testing;
 
-#if defined(__aarch64__)
-constexpr auto kSimd = &f32_softmax_heatmap8__neon_rr2_p5_x4;
-bool simd_available() { return true; }
-#else
-constexpr auto kSimd = &f32_softmax_heatmap8__avx512f_rr2_p5_scalef_x16;
-bool simd_available() { return cpu_runs_isa("avx512"); }
-#endif
+constexpr auto kSimd = SimdOpKernels::softmax_heatmap8;
 
 constexpr int kLogits = 65;
 
@@ -52,7 +41,7 @@ void compare(int h, int w, float range, uint32_t seed) {
 }
 
 TEST(F32SoftmaxHeatmap8Simd, AllCellTails) {
-  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
+  if (!SimdOpKernels::available()) GTEST_SKIP() << "no AVX-512F";
   for (int h : {1, 2, 3, 7}) {
     for (int w : {1, 2, 3, 4, 5, 6, 7, 8, 13, 15, 16, 17, 31, 32, 33, 60}) {
       for (float range : {1.0f, 10.0f, 100.0f}) {
@@ -64,7 +53,7 @@ TEST(F32SoftmaxHeatmap8Simd, AllCellTails) {
 }
 
 TEST(F32SoftmaxHeatmap8Simd, XFeatCellGrid) {
-  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
+  if (!SimdOpKernels::available()) GTEST_SKIP() << "no AVX-512F";
   compare(44, 60, 8.0f, kSeed);
   compare(44, 60, 100.0f, kSeed + 1);
 }

@@ -9,30 +9,19 @@
 
 #include "runtime/kernels/generic/kernels.h"
 #include "tests/kernels/kernel_test_data.h"
-#if defined(__aarch64__)
-#include "runtime/kernels/arm/kernels_neon.h"
-#else
-#include "runtime/kernels/isa_support.h"
-#include "runtime/kernels/x86/kernels_avx512.h"
-#endif
+#include "tests/kernels/simd_op_kernels.h"
 
 namespace xfeat::kernels {
 namespace {
 
 using namespace xfeat::kernels::testing;
 
-#if defined(__aarch64__)
-constexpr auto kSimd = &f32_space_to_depth8__neon_x4;
-bool simd_available() { return true; }
-#else
-constexpr auto kSimd = &f32_space_to_depth8__avx512f_x16;
-bool simd_available() { return cpu_runs_isa("avx512"); }
-#endif
+constexpr auto kSimd = SimdOpKernels::space_to_depth8;
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
 
 TEST(F32SpaceToDepth8Simd, BitExactOnShapesAndRowRanges) {
-  if (!simd_available()) GTEST_SKIP() << "no AVX-512F";
+  if (!SimdOpKernels::available()) GTEST_SKIP() << "no AVX-512F";
   std::mt19937 rng(kSeed);
   // Cell columns: under one step, tails 1 to 3 of 4 and 1 to 15 of 16, several steps, XFeat's 480x352
   // frame (60 cells; 44 as 352x480 transposed).
