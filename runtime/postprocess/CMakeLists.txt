@@ -17,8 +17,9 @@ if(XFEAT_ISA STREQUAL "avx512")
   target_compile_options(xfeat_postprocess PRIVATE -mfma)
 endif()
 # aarch64: the NEON descriptor sampler (arm/), which sparse_keypoints.cc then calls instead of the
-# scalar one; bit-exact with it, so this build's keypoints and descriptors stay the reference's.
+# scalar one, bit-exact with it, so this build's keypoints and descriptors stay the reference's;
+# and the candidates' scan skipping pixels below the threshold 16 at a time (peak_candidates.cc).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
-  target_sources(xfeat_postprocess PRIVATE arm/sample_bicubic_hwc__neon.cc)
+  target_sources(xfeat_postprocess PRIVATE arm/sample_bicubic_hwc__neon.cc arm/skip_blocks_below__neon.cc)
   target_compile_definitions(xfeat_postprocess PRIVATE XFEAT_POSTPROCESS_NEON=1)
 endif()

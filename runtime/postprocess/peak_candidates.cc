@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cassert>
-#if defined(__aarch64__)
-#include <arm_neon.h>
+
+#if defined(XFEAT_POSTPROCESS_NEON)
+#include "runtime/postprocess/arm/peak_scan_neon.h"
 #endif
 
 namespace xfeat {
@@ -26,27 +27,10 @@ bool is_window_maximum(const float* heat, int w, int h, int x, int y) {
 }
 
 // The first x' >= x with row[x'] > threshold, else w. Most pixels of a softmax heatmap are below
-// the threshold: on aarch64, 16 at a time are tested first, in assembly (GCC's code for the block
-// test, and the scalar compare-and-branch per pixel, estimate 2-3x slower on the A53 model).
+// the threshold: on aarch64 the NEON scan skips them 16 at a time first.
 int next_above(const float* row, int x, int w, float threshold) {
-#if defined(__aarch64__)
-  if (int blocks = (w - x) / 16; blocks > 0) {
-    const float* p = row + x;
-    const float32x4_t t = vdupq_n_f32(threshold);
-    asm volatile(
-        "1:\n"
-        "ldp q0, q1, [%[p]]\n ldp q2, q3, [%[p], #32]\n"
-        "fcmgt v0.4s, v0.4s, %[t].4s\n fcmgt v1.4s, v1.4s, %[t].4s\n"
-        "fcmgt v2.4s, v2.4s, %[t].4s\n fcmgt v3.4s, v3.4s, %[t].4s\n"
-        "orr v0.16b, v0.16b, v1.16b\n orr v2.16b, v2.16b, v3.16b\n orr v0.16b, v0.16b, v2.16b\n"
-        "umaxv s0, v0.4s\n fmov w9, s0\n cbnz w9, 2f\n"
-        "add %[p], %[p], #64\n subs %w[blocks], %w[blocks], #1\n b.ne 1b\n"
-        "2:\n"
-        : [p] "+r"(p), [blocks] "+r"(blocks)
-        : [t] "w"(t)
-        : "cc", "memory", "x9", "v0", "v1", "v2", "v3");
-    x = static_cast<int>(p - row);
-  }
+#if defined(XFEAT_POSTPROCESS_NEON)
+  x = skip_blocks_below__neon(row, x, w, threshold);
 #endif
   while (x < w && !(row[x] > threshold)) ++x;  // NaN is not above: skipped, as a NaN pixel
   return x;
